@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.10)
+project(mapnbv_core)
+
+# ROS-free core: builds as a catkin package inside the workspace, or standalone with plain CMake
+# (cmake -S catkin_ws/src/mapnbv_core -B build) for the batch tools and quick gtest runs.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Inside a catkin workspace the top level defines CATKIN_DEVEL_PREFIX; standalone builds skip catkin.
+if(DEFINED CATKIN_DEVEL_PREFIX)
+  find_package(catkin REQUIRED)
+endif()
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+
+set(CORE_SOURCES
+  src/common/config_reader.cc
+  src/common/transforms.cc
+  src/sim/mesh.cc
+  src/sim/mesh_io.cc
+  src/sim/ray_caster.cc
+  src/sim/surface_sampling.cc
+  src/sim/scene.cc
+  src/sim/simulator.cc
+  src/sensing/camera_model.cc
+  src/sensing/depth_segmentation.cc
+  src/mapping/voxel_cloud.cc
+  src/mapping/scene_occupancy.cc
+  src/mapping/point_cloud_io.cc
+  src/mapping/observation_fusion.cc
+  src/metrics/reconstruction_metrics.cc
+)
+
+if(catkin_FOUND)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES mapnbv_core
+    DEPENDS OCTOMAP EIGEN3
+  )
+  set(CORE_BIN_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  set(CORE_BIN_DIR ${CMAKE_BINARY_DIR})
+endif()
+
+add_library(mapnbv_core SHARED ${CORE_SOURCES})
+target_include_directories(mapnbv_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::OpenMP_CXX Threads::Threads
+  PRIVATE embree assimp)
+target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
+foreach(tool benchmark_sensing)
+  add_executable(mapnbv_${tool} tools/${tool}.cc)
+  target_link_libraries(mapnbv_${tool} mapnbv_core)
+  set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
+endforeach()
+
+# gtests: one binary per area, test/test_<area>.cc
+set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
+  test_config test_mesh_io test_simulator)
+if(catkin_FOUND)
+  if(CATKIN_ENABLE_TESTING)
+    foreach(t ${CORE_TESTS})
+      catkin_add_gtest(${t} test/${t}.cc WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+      target_link_libraries(${t} mapnbv_core)
+      target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    endforeach()
+  endif()
+else()
+  find_package(GTest REQUIRED)
+  enable_testing()
+  foreach(t ${CORE_TESTS})
+    add_executable(${t} test/${t}.cc)
+    target_link_libraries(${t} mapnbv_core GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    add_test(NAME ${t} COMMAND ${t})
+  endforeach()
+endif()
+
+if(catkin_FOUND)
+  install(TARGETS mapnbv_core LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+endif()

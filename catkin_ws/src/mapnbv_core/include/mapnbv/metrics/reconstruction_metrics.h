@@ -1,0 +1,50 @@
+#pragma once
+// Reconstruction quality against ground truth (evaluation only):
+// - points seen: voxel count of the fused object cloud (the paper's |S|);
+// - directional Chamfer distance from ground truth to observed: CD-l2 = mean over ground-truth
+//   points of the squared distance to the nearest observed point, and the mean (unsquared)
+//   distance;
+// - coverage: fraction of ground-truth points within `threshold` of the observed cloud.
+// Distances are in metres; the *_normalized variants divide by the object size (squared for
+// CD-l2), so objects of different sizes compare.
+#include <memory>
+
+#include "mapnbv/common/types.h"
+
+namespace mapnbv {
+
+// Nearest-neighbour index over a cloud (k-d tree).
+class NearestNeighbors {
+ public:
+  explicit NearestNeighbors(const PointCloud& points);
+  ~NearestNeighbors();
+  bool empty() const;
+  // Squared distance to the nearest point; +inf if the cloud is empty.
+  float squaredDistance(const Point& query) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct ReconstructionMetrics {
+  std::size_t points_seen = 0;
+  double cd_l2 = 0.0;       // m^2
+  double cd_mean = 0.0;     // m
+  double coverage = 0.0;    // [0, 1]
+  double cd_l2_normalized = 0.0;
+  double cd_mean_normalized = 0.0;
+  double object_size = 1.0; // m, used for the normalisation
+  double coverage_threshold = 0.0;  // m
+};
+
+// `observed` may be empty: distances are then +inf and coverage 0.
+ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, const PointCloud& observed,
+                                             std::size_t points_seen, double object_size,
+                                             double coverage_threshold);
+
+// Directional CD-l2 and mean distance from `from` to `to`.
+void directionalChamfer(const PointCloud& from, const PointCloud& to, double* cd_l2, double* cd_mean);
+double coverageFraction(const PointCloud& ground_truth, const PointCloud& observed, double threshold);
+
+}  // namespace mapnbv

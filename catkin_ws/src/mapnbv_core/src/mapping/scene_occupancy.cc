@@ -1,0 +1,76 @@
+#include "mapnbv/mapping/scene_occupancy.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "mapnbv/common/errors.h"
+
+namespace mapnbv {
+
+SceneOccupancy::SceneOccupancy(double resolution, double max_range)
+    : tree_(new octomap::OcTree(resolution)), max_range_(max_range) {
+  if (!(resolution > 0.0)) throw std::invalid_argument("SceneOccupancy: resolution must be positive");
+}
+
+void SceneOccupancy::insertScan(const Eigen::Vector3d& origin, const PointCloud& hits, const PointCloud& free_ends) {
+  const octomap::point3d o(origin.x(), origin.y(), origin.z());
+  octomap::Pointcloud cloud;
+  cloud.reserve(hits.size());
+  for (const auto& p : hits)
+    if (p.allFinite()) cloud.push_back(p.x(), p.y(), p.z());
+  // discretize: one ray per end voxel, much faster for dense depth images.
+  tree_->insertPointCloud(cloud, o, max_range_, /*lazy_eval=*/false, /*discretize=*/true);
+  if (!free_ends.empty()) {
+    // Rays without a return clear space along them but mark nothing occupied.
+    octomap::KeySet free_cells;
+    octomap::KeyRay ray;
+    for (const auto& p : free_ends) {
+      if (!p.allFinite()) continue;
+      Eigen::Vector3d end = p.cast<double>();
+      const Eigen::Vector3d d = end - origin;
+      if (max_range_ > 0.0 && d.norm() > max_range_) end = origin + d * (max_range_ / d.norm());
+      if (tree_->computeRayKeys(o, octomap::point3d(end.x(), end.y(), end.z()), ray))
+        free_cells.insert(ray.begin(), ray.end());
+    }
+    for (const auto& k : free_cells) tree_->updateNode(k, false, true);
+    tree_->updateInnerOccupancy();
+  }
+}
+
+Occupancy SceneOccupancy::query(const Eigen::Vector3d& p) const {
+  const octomap::OcTreeNode* n = tree_->search(p.x(), p.y(), p.z());
+  if (!n) return Occupancy::kUnknown;
+  return tree_->isNodeOccupied(n) ? Occupancy::kOccupied : Occupancy::kFree;
+}
+
+std::size_t SceneOccupancy::numOccupied() const {
+  std::size_t n = 0;
+  for (auto it = tree_->begin_leafs(); it != tree_->end_leafs(); ++it)
+    if (tree_->isNodeOccupied(*it)) ++n;
+  return n;
+}
+
+PointCloud SceneOccupancy::occupiedCentres() const {
+  PointCloud out;
+  for (auto it = tree_->begin_leafs(); it != tree_->end_leafs(); ++it)
+    if (tree_->isNodeOccupied(*it)) out.emplace_back(it.getX(), it.getY(), it.getZ());
+  return out;
+}
+
+std::string SceneOccupancy::toBinary() const {
+  std::stringstream s;
+  // writeBinaryData needs a non-const tree (it prunes a copy); serialise from a copy.
+  octomap::OcTree copy(*tree_);
+  copy.writeBinaryData(s);
+  return s.str();
+}
+
+std::unique_ptr<SceneOccupancy> SceneOccupancy::fromBinary(const std::string& data, double resolution) {
+  auto out = std::make_unique<SceneOccupancy>(resolution);
+  std::stringstream s(data);
+  out->tree_->readBinaryData(s);
+  if (s.fail() && !s.eof()) throw InputError("octomap message", "binary data could not be parsed");
+  return out;
+}
+
+}  // namespace mapnbv

@@ -1,0 +1,122 @@
+#include "mapnbv/sim/scene.h"
+
+#include <cmath>
+
+#include "mapnbv/sim/surface_sampling.h"
+
+namespace mapnbv {
+
+SceneObjectConfig SceneObjectConfig::fromConfig(ConfigReader& r) {
+  SceneObjectConfig c;
+  r.require("mesh", &c.mesh);
+  c.mesh = r.resolvePath(c.mesh);
+  r.get("up_axis", &c.placement.up_axis);
+  r.get("size", &c.placement.size);
+  r.get("scale", &c.placement.scale);
+  r.get("anchor", &c.placement.anchor);
+  r.get("position", &c.placement.position);
+  r.get("yaw_deg", &c.placement.yaw_deg);
+  r.get("drop_objects", &c.load.drop_objects);  // e.g. [Wake, "Propeller*"]
+  r.rejectUnknownKeys();
+  r.checkOneOf("up_axis", c.placement.up_axis, {"x", "y", "z", "-x", "-y", "-z"});
+  r.checkNonNegative("size", c.placement.size);
+  r.checkPositive("scale", c.placement.scale);
+  r.checkOneOf("anchor", c.placement.anchor, {"bottom_center", "center", "origin"});
+  return c;
+}
+
+SceneConfig SceneConfig::fromConfig(ConfigReader& r) {
+  SceneConfig c;
+  if (!r.has("target")) r.fail("target", "required key is missing (the object to reconstruct: target: {mesh: ...})");
+  ConfigReader t = r.child("target");
+  c.target = SceneObjectConfig::fromConfig(t);
+  for (auto& o : r.children("obstacles")) c.obstacles.push_back(SceneObjectConfig::fromConfig(o));
+  ConfigReader g = r.child("ground_plane");
+  g.get("enabled", &c.ground_plane.enabled);
+  g.get("height", &c.ground_plane.height);
+  g.get("half_extent", &c.ground_plane.half_extent);
+  g.rejectUnknownKeys();
+  g.checkPositive("half_extent", c.ground_plane.half_extent);
+  r.rejectUnknownKeys();
+  return c;
+}
+
+namespace {
+TriangleMesh loadPlaced(const SceneObjectConfig& c, const std::string& name) {
+  TriangleMesh m = loadMesh(c.mesh, c.load);
+  placeMesh(c.placement, name + " (" + c.mesh + ")", &m);
+  return m;
+}
+
+TriangleMesh groundMesh(const GroundPlaneConfig& g, const Eigen::Vector3f& centre) {
+  TriangleMesh m;
+  const float e = static_cast<float>(g.half_extent), z = static_cast<float>(g.height);
+  m.vertices = {{centre.x() - e, centre.y() - e, z}, {centre.x() + e, centre.y() - e, z},
+                {centre.x() + e, centre.y() + e, z}, {centre.x() - e, centre.y() + e, z}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};  // counter-clockwise seen from above: normal +z
+  return m;
+}
+}  // namespace
+
+Scene::Scene(const SceneConfig& config, std::uint64_t seed) {
+  target_mesh_ = loadPlaced(config.target, "target");
+  target_bounds_ = target_mesh_.bounds();
+  all_.addMesh(target_mesh_, Label::kTarget);
+  for (std::size_t i = 0; i < config.obstacles.size(); ++i) {
+    obstacle_meshes_.push_back(loadPlaced(config.obstacles[i], "obstacles[" + std::to_string(i) + "]"));
+    all_.addMesh(obstacle_meshes_.back(), Label::kObstacle);
+  }
+  if (config.ground_plane.enabled) all_.addMesh(groundMesh(config.ground_plane, target_bounds_.center()), Label::kGround);
+  all_.commit();
+
+  const GroundTruthConfig& gt = config.ground_truth;
+  PointCloud samples;
+  if (gt.exterior_only) {
+    // Oversample, drop buried samples, keep the requested count.
+    samples = sampleSurface(target_mesh_, gt.samples * 2, seed);
+    RayCaster target_only;
+    target_only.addMesh(target_mesh_, Label::kTarget);
+    target_only.commit();
+    samples = keepExteriorSamples(samples, target_only, gt.exterior_directions,
+                                  static_cast<float>(4.0 * targetSize()));
+    if (static_cast<int>(samples.size()) > gt.samples) samples.resize(gt.samples);
+  } else {
+    samples = sampleSurface(target_mesh_, gt.samples, seed);
+  }
+  ground_truth_ = std::move(samples);
+}
+
+double Scene::targetSize() const { return target_bounds_.sizes().maxCoeff(); }
+
+bool Scene::insideGeometry(const Eigen::Vector3d& p) const {
+  // A point is enclosed when rays in every direction hit a face from its back side.
+  static const std::vector<Eigen::Vector3f> dirs = [] {
+    std::vector<Eigen::Vector3f> d;
+    for (int i = 0; i < 26; ++i) {
+      const int x = i % 3 - 1, y = (i / 3) % 3 - 1, z = i / 9 - 1;
+      if (x == 0 && y == 0 && z == 0) continue;
+      d.push_back(Eigen::Vector3f(x + 0.013f, y + 0.007f, z + 0.011f).normalized());
+    }
+    return d;
+  }();
+  std::vector<Eigen::Vector3f> origins(dirs.size(), p.cast<float>());
+  std::vector<RayHit> hits;
+  all_.castRays(origins, dirs, std::numeric_limits<float>::infinity(), &hits);
+  int back = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (std::isinf(hits[i].distance)) return false;  // escapes: outside
+    // Outward normal along the ray: we hit the face from inside.
+    if (hits[i].normal.dot(dirs[i]) > 0.f) ++back;
+  }
+  return back * 10 >= static_cast<int>(hits.size()) * 8;  // >= 80%: tolerate imperfect meshes
+}
+
+bool Scene::segmentBlocked(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const Eigen::Vector3f d = (b - a).cast<float>();
+  if (d.norm() <= 0.f) return false;
+  std::vector<RayHit> hits;
+  all_.castRays({a.cast<float>()}, {d}, 1.0f, &hits);
+  return !std::isinf(hits[0].distance);
+}
+
+}  // namespace mapnbv

@@ -1,0 +1,205 @@
+#include "mapnbv/sim/simulator.h"
+
+#include <cmath>
+#include <limits>
+
+#include "mapnbv/common/transforms.h"
+
+namespace mapnbv {
+
+SimulatorConfig SimulatorConfig::fromFile(const std::string& path) {
+  ConfigReader r = ConfigReader::fromFile(path);
+  return fromConfig(r);
+}
+
+SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
+  SimulatorConfig c;
+  int seed = 1;
+  r.get("seed", &seed);
+  r.checkNonNegative("seed", seed);
+  c.seed = static_cast<std::uint64_t>(seed);
+  if (!r.has("scene")) r.fail("scene", "required key is missing (scene: {target: {mesh: ...}})");
+  ConfigReader scene = r.child("scene");
+  c.scene = SceneConfig::fromConfig(scene);
+
+  ConfigReader gt = r.child("ground_truth");
+  gt.get("samples", &c.scene.ground_truth.samples);
+  gt.get("exterior_only", &c.scene.ground_truth.exterior_only);
+  gt.get("exterior_directions", &c.scene.ground_truth.exterior_directions);
+  gt.rejectUnknownKeys();
+  gt.checkRange("samples", c.scene.ground_truth.samples, 1, 10000000);
+  gt.checkRange("exterior_directions", c.scene.ground_truth.exterior_directions, 6, 4096);
+
+  ConfigReader cam = r.child("camera");
+  c.camera = CameraConfig::fromConfig(cam);
+
+  ConfigReader robots = r.child("robots");
+  robots.get("count", &c.num_robots);
+  std::vector<std::vector<double>> poses;
+  robots.get("initial_poses", &poses);
+  robots.get("start_distance_factor", &c.start_distance_factor);
+  robots.get("start_height_factor", &c.start_height_factor);
+  robots.get("start_spacing", &c.start_spacing);
+  double pitch_deg = 0.0;
+  robots.get("camera_pitch_deg", &pitch_deg);
+  robots.rejectUnknownKeys();
+  robots.checkRange("count", c.num_robots, 1, 1000);
+  robots.checkPositive("start_distance_factor", c.start_distance_factor);
+  robots.checkNonNegative("start_spacing", c.start_spacing);
+  robots.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
+  c.camera_pitch = pitch_deg * M_PI / 180.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (poses[i].size() != 4)
+      robots.fail("initial_poses[" + std::to_string(i) + "]", "expected [x, y, z, yaw_deg]");
+    c.initial_poses.push_back({Eigen::Vector3d(poses[i][0], poses[i][1], poses[i][2]), poses[i][3] * M_PI / 180.0});
+  }
+
+  ConfigReader motion = r.child("motion");
+  motion.get("mode", &c.motion_mode);
+  motion.get("speed", &c.speed);
+  motion.get("time_step", &c.time_step);
+  motion.rejectUnknownKeys();
+  motion.checkOneOf("mode", c.motion_mode, {"teleport", "fly"});
+  motion.checkPositive("speed", c.speed);
+  motion.checkPositive("time_step", c.time_step);
+
+  r.get("render_threads", &c.render_threads);
+  r.rejectUnknownKeys();
+  r.checkRange("render_threads", c.render_threads, 0, 256);
+  return c;
+}
+
+Simulator::Simulator(const SimulatorConfig& config)
+    : config_(config), scene_(new Scene(config.scene, config.seed)), camera_(CameraModel::fromConfig(config.camera)) {
+  T_base_camera_ = Transform::Identity();
+  T_base_camera_.linear() = Eigen::AngleAxisd(config.camera_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            opticalToBodyRotation();
+
+  const int n = config.initial_poses.empty() ? config.num_robots : static_cast<int>(config.initial_poses.size());
+  robots_.resize(n);
+  motions_.resize(n);
+  std::mt19937_64 rng(config.seed);
+  if (!config.initial_poses.empty()) {
+    for (int i = 0; i < n; ++i)
+      robots_[i].pose = poseFromXYZYaw(config.initial_poses[i].position, config.initial_poses[i].yaw);
+  } else {
+    // Paper setup: the team starts close together at a random azimuth, facing the object.
+    const Eigen::AlignedBox3f& b = scene_->targetBounds();
+    const Eigen::Vector3d centre = b.center().cast<double>();
+    const double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
+    const double height = b.min().z() + config.start_height_factor * b.sizes().z();
+    const double azimuth = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
+    const Eigen::Vector3d tangent(-radial.y(), radial.x(), 0.0);
+    for (int i = 0; i < n; ++i) {
+      const double offset = (i - 0.5 * (n - 1)) * config.start_spacing;
+      Eigen::Vector3d p = centre + radius * radial + offset * tangent;
+      p.z() = height;
+      robots_[i].pose = poseFromXYZYaw(p, yawFacing(p, centre));
+    }
+  }
+  for (int i = 0; i < n; ++i) noise_rngs_.emplace_back(config.seed * 1000003ULL + static_cast<std::uint64_t>(i));
+}
+
+void Simulator::checkId(int id) const {
+  if (id < 0 || id >= numRobots())
+    throw std::out_of_range("robot id " + std::to_string(id) + " (simulator has " + std::to_string(numRobots()) + " robots)");
+}
+
+const RobotStatus& Simulator::robot(int id) const {
+  checkId(id);
+  return robots_[id];
+}
+
+void Simulator::goToView(int id, const Waypoint& view) { followPath(id, {view}); }
+
+void Simulator::followPath(int id, const std::vector<Waypoint>& path) {
+  checkId(id);
+  if (path.empty()) return;
+  for (const auto& w : path)
+    if (!w.position.allFinite() || !std::isfinite(w.yaw)) throw std::invalid_argument("path has a non-finite waypoint");
+  if (config_.motion_mode == "teleport") {
+    RobotStatus& r = robots_[id];
+    r.pose = poseFromXYZYaw(path.back().position, path.back().yaw);
+    r.moving = true;  // arrives at the next step()
+    motions_[id].path.clear();
+    motions_[id].next = 0;
+    return;
+  }
+  motions_[id].path = path;
+  motions_[id].next = 0;
+  robots_[id].moving = true;
+}
+
+std::vector<int> Simulator::step() {
+  std::vector<int> arrived;
+  const double dt = config_.time_step;
+  time_ += dt;
+  for (int id = 0; id < numRobots(); ++id) {
+    RobotStatus& r = robots_[id];
+    if (!r.moving) continue;
+    Motion& m = motions_[id];
+    if (config_.motion_mode == "teleport" || m.next >= m.path.size()) {
+      r.moving = false;
+      arrived.push_back(id);
+      continue;
+    }
+    double budget = config_.speed * dt;
+    Eigen::Vector3d p = r.pose.translation();
+    double yaw = yawOf(r.pose);
+    while (budget > 0.0 && m.next < m.path.size()) {
+      const Waypoint& w = m.path[m.next];
+      const Eigen::Vector3d d = w.position - p;
+      const double dist = d.norm();
+      const Eigen::Vector3d before = p;
+      if (dist <= budget) {
+        p = w.position;
+        yaw = w.yaw;
+        budget -= dist;
+        ++m.next;
+      } else {
+        // Turn towards the waypoint's yaw in proportion to progress along the segment.
+        yaw = wrapAngle(yaw + wrapAngle(w.yaw - yaw) * (budget / dist));
+        p += d * (budget / dist);
+        budget = 0.0;
+      }
+      r.distance_flown += (p - before).norm();
+      if (scene_->segmentBlocked(before, p)) ++r.collisions;
+    }
+    r.pose = poseFromXYZYaw(p, yaw);
+    if (m.next >= m.path.size()) {
+      r.moving = false;
+      m.path.clear();
+      arrived.push_back(id);
+    }
+  }
+  return arrived;
+}
+
+Capture Simulator::capture(int id) {
+  checkId(id);
+  RobotStatus& r = robots_[id];
+  Capture c;
+  c.robot_id = id;
+  c.sequence = r.captures++;
+  c.stamp = time_;
+  c.T_world_base = r.pose;
+  c.T_world_camera = r.pose * T_base_camera_;
+  if (scene_->insideGeometry(c.T_world_camera.translation())) {
+    // A camera inside a solid sees nothing useful: an empty (all-invalid) frame, not a crash.
+    c.inside_geometry = true;
+    c.depth.resize(camera_.width(), camera_.height(), std::numeric_limits<float>::quiet_NaN());
+    c.labels.resize(camera_.width(), camera_.height(), 0);
+    return c;
+  }
+  scene_->rayCaster().render(camera_, c.T_world_camera, &c.depth, &c.labels, config_.render_threads);
+  if (config_.camera.noise_stddev > 0.0) {
+    std::normal_distribution<float> noise(0.f, static_cast<float>(config_.camera.noise_stddev));
+    auto& rng = noise_rngs_[id];
+    for (auto& z : c.depth.data)
+      if (std::isfinite(z)) z += noise(rng);
+  }
+  return c;
+}
+
+}  // namespace mapnbv

@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/sim/mesh_io.h"
+#include "mapnbv/sim/simulator.h"
+#include "mapnbv/sim/surface_sampling.h"
+#include "test_helpers.h"
+
+using namespace mapnbv;
+
+namespace {
+// A 2 x 2 x 2 m box target sitting on z = 0 at the origin.
+SimulatorConfig boxConfig(const std::string& name) {
+  const std::string dir = test::tempDir(name);
+  writeObj(dir + "/box.obj", test::box({-1, -1, 0}, {1, 1, 2}));
+  SimulatorConfig c;
+  c.scene.target.mesh = dir + "/box.obj";
+  c.scene.target.placement.anchor = "origin";
+  c.scene.ground_truth.samples = 2000;
+  c.camera.width = 64;
+  c.camera.height = 48;
+  c.initial_poses = {{Eigen::Vector3d(-5, 0, 1), 0.0}, {Eigen::Vector3d(5, 0, 1), M_PI}};
+  return c;
+}
+
+int countLabel(const Capture& c, Label l) {
+  int n = 0;
+  for (auto v : c.labels.data) n += v == static_cast<std::uint8_t>(l);
+  return n;
+}
+}  // namespace
+
+TEST(Simulator, TeleportJumpsAndArrivesNextStep) {
+  SimulatorConfig cfg = boxConfig("sim_teleport");
+  Simulator sim(cfg);
+  sim.goToView(0, {Eigen::Vector3d(0, -6, 1), M_PI / 2});
+  EXPECT_TRUE(sim.robot(0).moving);
+  const auto arrived = sim.step();
+  ASSERT_EQ(arrived, std::vector<int>{0});
+  EXPECT_TRUE(sim.robot(0).pose.translation().isApprox(Eigen::Vector3d(0, -6, 1)));
+  EXPECT_DOUBLE_EQ(sim.robot(0).distance_flown, 0.0);  // teleport does not fly
+  const Capture c = sim.capture(0);
+  EXPECT_GT(countLabel(c, Label::kTarget), 0);
+  EXPECT_NEAR(c.depth.at(32, 24), 5.0f, 1e-3);  // facing the y = -1 face from y = -6
+}
+
+TEST(Simulator, FlyFollowsPathAtSpeedAndAccumulatesDistance) {
+  SimulatorConfig cfg = boxConfig("sim_fly");
+  cfg.motion_mode = "fly";
+  cfg.speed = 2.0;
+  cfg.time_step = 0.1;
+  Simulator sim(cfg);
+  // L-shaped path from (-5, 0, 1): 5 m along -y, then 5 m along +x: 10 m.
+  sim.followPath(0, {{Eigen::Vector3d(-5, -5, 1), 0.0}, {Eigen::Vector3d(0, -5, 1), M_PI / 2}});
+  int steps = 0;
+  std::vector<int> arrived;
+  while (arrived.empty() && steps < 1000) {
+    arrived = sim.step();
+    ++steps;
+  }
+  ASSERT_EQ(arrived, std::vector<int>{0});
+  EXPECT_NEAR(sim.robot(0).distance_flown, 10.0, 1e-6);
+  EXPECT_NEAR(sim.time(), 10.0 / 2.0, 0.1 + 1e-9);  // 10 m at 2 m/s on simulated time
+  EXPECT_NEAR(yawOf(sim.robot(0).pose), M_PI / 2, 1e-9);
+  EXPECT_EQ(sim.robot(0).collisions, 0u);
+  EXPECT_FALSE(sim.robot(1).moving);
+}
+
+TEST(Simulator, FlightThroughTheObjectCountsACollision) {
+  SimulatorConfig cfg = boxConfig("sim_collide");
+  cfg.motion_mode = "fly";
+  cfg.speed = 100.0;
+  Simulator sim(cfg);
+  sim.goToView(0, {Eigen::Vector3d(5, 0.5, 1), 0.0});  // straight through the box
+  while (sim.step().empty()) {
+  }
+  EXPECT_GE(sim.robot(0).collisions, 1u);
+}
+
+TEST(Simulator, RobotInsideTheMeshGetsAnEmptyCapture) {
+  SimulatorConfig cfg = boxConfig("sim_inside");
+  cfg.initial_poses = {{Eigen::Vector3d(0, 0, 1), 0.0}};
+  Simulator sim(cfg);
+  const Capture c = sim.capture(0);
+  EXPECT_TRUE(c.inside_geometry);
+  for (float z : c.depth.data) ASSERT_TRUE(std::isnan(z));
+  // Just outside: a normal capture.
+  sim.goToView(0, {Eigen::Vector3d(-1.5, 0, 1), 0.0});
+  sim.step();
+  EXPECT_FALSE(sim.capture(0).inside_geometry);
+}
+
+TEST(Simulator, SameSeedSameMissionDifferentSeedDifferentStart) {
+  SimulatorConfig cfg = boxConfig("sim_seed");
+  cfg.initial_poses.clear();
+  cfg.num_robots = 3;
+  cfg.camera.noise_stddev = 0.01;
+  Simulator a(cfg), b(cfg);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(a.robot(i).pose.isApprox(b.robot(i).pose));
+  const Capture ca = a.capture(1), cb = b.capture(1);
+  ASSERT_EQ(ca.depth.data.size(), cb.depth.data.size());
+  for (std::size_t i = 0; i < ca.depth.data.size(); ++i)
+    if (std::isfinite(ca.depth.data[i])) ASSERT_EQ(ca.depth.data[i], cb.depth.data[i]);
+  EXPECT_EQ(a.scene().groundTruth().size(), b.scene().groundTruth().size());
+  EXPECT_TRUE(a.scene().groundTruth()[17].isApprox(b.scene().groundTruth()[17]));
+  cfg.seed = 2;
+  Simulator c(cfg);
+  EXPECT_FALSE(c.robot(0).pose.translation().isApprox(a.robot(0).pose.translation()));
+  // Random start: robots close together, facing the object, outside it.
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d p = a.robot(i).pose.translation();
+    EXPECT_GT(p.head<2>().norm(), 1.5);
+    EXPECT_NEAR(wrapAngle(yawOf(a.robot(i).pose) - yawFacing(p, Eigen::Vector3d(0, 0, 1))), 0.0, 1e-9);
+  }
+}
+
+TEST(GroundTruth, SamplesAreOnTheSurfaceAndAreaWeighted) {
+  // Box 4 x 1 x 1: the four long faces hold 16 of 18 m^2.
+  const TriangleMesh m = test::box({0, 0, 0}, {4, 1, 1});
+  const PointCloud s = sampleSurface(m, 18000, 5);
+  ASSERT_EQ(s.size(), 18000u);
+  int on_end_faces = 0;
+  for (const auto& p : s) {
+    const bool on_x = std::abs(p.x()) < 1e-4 || std::abs(p.x() - 4) < 1e-4;
+    const bool on_y = std::abs(p.y()) < 1e-4 || std::abs(p.y() - 1) < 1e-4;
+    const bool on_z = std::abs(p.z()) < 1e-4 || std::abs(p.z() - 1) < 1e-4;
+    ASSERT_TRUE(on_x || on_y || on_z);
+    on_end_faces += on_x;
+  }
+  EXPECT_NEAR(on_end_faces / 18000.0, 2.0 / 18.0, 0.01);
+}
+
+TEST(GroundTruth, ExteriorFilterDropsBuriedSurfaces) {
+  TriangleMesh outer = test::box({-2, -2, -2}, {2, 2, 2});
+  outer.append(test::box({-1, -1, -1}, {1, 1, 1}));  // a part buried inside another
+  RayCaster rc;
+  rc.addMesh(outer, Label::kTarget);
+  rc.commit();
+  const PointCloud s = sampleSurface(outer, 4000, 1);
+  const PointCloud kept = keepExteriorSamples(s, rc, 32, 100.f);
+  for (const auto& p : kept) ASSERT_GT(p.cwiseAbs().maxCoeff(), 1.5f);  // only the outer box
+  EXPECT_NEAR(static_cast<double>(kept.size()) / s.size(), 96.0 / 120.0, 0.03);  // 96 of 120 m^2 outside
+}

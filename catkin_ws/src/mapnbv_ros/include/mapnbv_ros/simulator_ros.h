@@ -1,0 +1,85 @@
+#pragma once
+// ROS front end of mapnbv::Simulator: one process serving N robots in namespaces robot_<i>.
+// Runs on simulated time: /clock advances only while the simulation has something to do
+// (robots flying, captures pending), never paced by the wall clock.
+//
+// Per robot (namespace robot_<i>):
+//   publishes  camera/depth/image_raw (32FC1 m), camera/label/image_raw (mono8 mapnbv::Label),
+//              camera/depth/camera_info, state (mapnbv_msgs/RobotState), distance_flown (Float64),
+//              tf world -> robot_<i>/base_link, static robot_<i>/base_link -> robot_<i>/camera_optical
+//   subscribes goal_view (geometry_msgs/PoseStamped, world), goal_path (nav_msgs/Path, world),
+//              capture (std_msgs/Empty)
+// Global: /clock, ~ground_truth (latched PointCloud2, evaluation only), ~target_info (latched).
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <std_msgs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "mapnbv/sim/simulator.h"
+
+namespace mapnbv_ros {
+
+struct SimulatorRosConfig {
+  std::string config_file;
+  std::string world_frame = "world";
+  std::string robot_prefix = "robot_";
+  bool capture_on_start = true;
+  bool capture_on_arrival = true;
+};
+
+class SimulatorRos {
+ public:
+  // Throws mapnbv::InputError (naming the file or key) on bad configuration.
+  SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~SimulatorRos();
+  void start();  // spawns the simulation thread
+
+ private:
+  struct RobotIo {
+    ros::Publisher depth, labels, info, state, distance;
+    ros::Subscriber goal_view, goal_path, capture;
+    std::string ns, base_frame, camera_frame;
+  };
+  struct Command {
+    enum Kind { kPath, kCapture } kind;
+    int robot;
+    std::vector<mapnbv::Waypoint> path;
+  };
+
+  void onGoalView(int id, const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onGoalPath(int id, const nav_msgs::Path::ConstPtr& msg);
+  void onCapture(int id);
+  void push(Command c);
+  void loop();
+  ros::Time now() const;
+  void publishClock();
+  void publishPoses();
+  void publishState(int id);
+  void captureAndPublish(int id);
+  bool toWaypoint(const geometry_msgs::PoseStamped& p, const std::string& what, mapnbv::Waypoint* w) const;
+
+  ros::NodeHandle nh_, pnh_;
+  SimulatorRosConfig cfg_;
+  std::unique_ptr<mapnbv::Simulator> sim_;
+  std::vector<RobotIo> io_;
+  ros::Publisher clock_pub_, ground_truth_pub_, target_info_pub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Command> commands_;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+};
+
+}  // namespace mapnbv_ros
