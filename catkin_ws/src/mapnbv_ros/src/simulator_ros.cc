@@ -25,6 +25,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   params.get("robot_prefix", &cfg_.robot_prefix);
   params.get("capture_on_start", &cfg_.capture_on_start);
   params.get("capture_on_arrival", &cfg_.capture_on_arrival);
+  params.get("start_timeout", &cfg_.start_timeout);
+  params.get("start_settle", &cfg_.start_settle);
   // Launch-time overrides of the simulator YAML.
   int num_robots = -1, seed = -1;
   std::string motion_mode;
@@ -72,9 +74,9 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     r.info = rn.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 4);
     r.state = rn.advertise<mapnbv_msgs::RobotState>("state", 10, true);
     r.distance = rn.advertise<std_msgs::Float64>("distance_flown", 10, true);
-    r.goal_view = rn.subscribe<geometry_msgs::PoseStamped>("goal_view", 10, boost::bind(&SimulatorRos::onGoalView, this, i, _1));
-    r.goal_path = rn.subscribe<nav_msgs::Path>("goal_path", 10, boost::bind(&SimulatorRos::onGoalPath, this, i, _1));
-    r.capture = rn.subscribe<std_msgs::Empty>("capture", 10, boost::bind(&SimulatorRos::onCapture, this, i));
+    r.goal_view = rn.subscribe<geometry_msgs::PoseStamped>("goal_view", 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& m) { onGoalView(i, m); });
+    r.goal_path = rn.subscribe<nav_msgs::Path>("goal_path", 10, [this, i](const nav_msgs::Path::ConstPtr& m) { onGoalPath(i, m); });
+    r.capture = rn.subscribe<std_msgs::Empty>("capture", 10, [this, i](const std_msgs::Empty::ConstPtr&) { onCapture(i); });
     geometry_msgs::TransformStamped s;
     s.header.frame_id = r.base_frame;
     s.child_frame_id = r.camera_frame;
@@ -106,10 +108,26 @@ void SimulatorRos::start() {
   target_info_pub_.publish(info);
   publishPoses();
   for (int i = 0; i < sim_->numRobots(); ++i) publishState(i);
-  if (cfg_.capture_on_start)
-    for (int i = 0; i < sim_->numRobots(); ++i) push({Command::kCapture, i, {}});
   running_ = true;
-  thread_ = std::thread(&SimulatorRos::loop, this);
+  thread_ = std::thread([this] {
+    if (cfg_.capture_on_start) {
+      // Images published before perception has connected are lost: wait for subscribers on
+      // every robot's camera (up to start_timeout wall seconds), then let connections settle.
+      const ros::WallTime t0 = ros::WallTime::now();
+      auto connected = [this] {
+        for (const auto& r : io_)
+          if (r.depth.getNumSubscribers() == 0 || r.info.getNumSubscribers() == 0) return false;
+        return true;
+      };
+      while (running_ && ros::ok() && !connected() && (ros::WallTime::now() - t0).toSec() < cfg_.start_timeout)
+        ros::WallDuration(0.05).sleep();
+      if (!connected())
+        ROS_WARN("simulator: not every robot's camera has a subscriber after %.0f s; capturing anyway", cfg_.start_timeout);
+      ros::WallDuration(cfg_.start_settle).sleep();
+      for (int i = 0; i < sim_->numRobots(); ++i) push({Command::kCapture, i, {}});
+    }
+    loop();
+  });
 }
 
 bool SimulatorRos::toWaypoint(const geometry_msgs::PoseStamped& p, const std::string& what, mapnbv::Waypoint* w) const {

@@ -35,6 +35,8 @@ struct SimulatorRosConfig {
   std::string robot_prefix = "robot_";
   bool capture_on_start = true;
   bool capture_on_arrival = true;
+  double start_timeout = 30.0;  // wall s to wait for camera subscribers before the first capture
+  double start_settle = 1.0;    // wall s for the other connections (team topics) to come up
 };
 
 class SimulatorRos {

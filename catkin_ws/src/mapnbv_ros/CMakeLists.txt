@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(mapnbv_ros)
+set(CMAKE_CXX_STANDARD 17)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros sensor_msgs geometry_msgs
+  nav_msgs std_msgs rosgraph_msgs mapnbv_msgs mapnbv_core)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mapnbv_ros
+  CATKIN_DEPENDS roscpp nodelet message_filters tf2_ros sensor_msgs geometry_msgs nav_msgs mapnbv_msgs mapnbv_core
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# Thin ROS layer: parameter mapping, message conversions, the simulator front end.
+add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc)
+target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
+add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(mapnbv_ros_nodelets src/simulator_nodelet.cc src/depth_segmentation_nodelet.cc src/fusion_nodelet.cc)
+target_link_libraries(mapnbv_ros_nodelets mapnbv_ros ${catkin_LIBRARIES})
+add_dependencies(mapnbv_ros_nodelets ${catkin_EXPORTED_TARGETS})
+
+add_executable(simulator_node src/simulator_node.cc)
+target_link_libraries(simulator_node mapnbv_ros ${catkin_LIBRARIES})
+
+add_executable(ring_mission src/ring_mission_node.cc)
+target_link_libraries(ring_mission mapnbv_ros ${catkin_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_conversions test/test_conversions.cc)
+  target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES})
+endif()
+
+install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node ring_mission
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,18 @@
+<!-- Perception for robots id .. num_robots-1 (recursive include: roslaunch has no loops). -->
+<launch>
+  <arg name="num_robots"/>
+  <arg name="id" default="0"/>
+  <arg name="object_size" default="20.0"/>
+  <arg name="config_dir" default="$(dirname)/../../../../config"/>
+  <include file="$(dirname)/robot_perception.launch">
+    <arg name="id" value="$(arg id)"/>
+    <arg name="object_size" value="$(arg object_size)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
+  </include>
+  <include file="$(dirname)/team_perception.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
+    <arg name="num_robots" value="$(arg num_robots)"/>
+    <arg name="id" value="$(eval arg('id') + 1)"/>
+    <arg name="object_size" value="$(arg object_size)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
+  </include>
+</launch>

@@ -1,0 +1,11 @@
+<library path="lib/libmapnbv_ros_nodelets">
+  <class name="mapnbv_ros/Simulator" type="mapnbv_ros::SimulatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Multi-robot Embree depth-camera simulator on simulated time.</description>
+  </class>
+  <class name="mapnbv_ros/DepthSegmentation" type="mapnbv_ros::DepthSegmentationNodelet" base_class_type="nodelet::Nodelet">
+    <description>Depth + labels + camera_info + tf to object-only observation in the world frame.</description>
+  </class>
+  <class name="mapnbv_ros/Fusion" type="mapnbv_ros::FusionNodelet" base_class_type="nodelet::Nodelet">
+    <description>Fuses own and neighbours' observations into a voxel cloud and an OctoMap.</description>
+  </class>
+</library>

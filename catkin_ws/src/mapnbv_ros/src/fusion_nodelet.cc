@@ -1,0 +1,128 @@
+// Fusion nodelet (per robot): own observations plus those received from neighbours ->
+// voxel-filtered object cloud and scene OctoMap (paper Algorithm 1, line 5).
+//
+// Subscribes observation (own, from depth segmentation), neighbour_observations (delivered by
+// the communication relay, or a shared team topic; own robot_id is ignored there).
+// Publishes fused_cloud (PointCloud2, world), octomap (mapnbv_msgs/OctomapBinary),
+// fusion_status, observation_out (own observations, to be shared with neighbours).
+#include <mapnbv_msgs/FusionStatus.h>
+#include <mapnbv_msgs/Observation.h>
+#include <mapnbv_msgs/OctomapBinary.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <memory>
+#include <mutex>
+
+#include "mapnbv/mapping/observation_fusion.h"
+#include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/ros_params.h"
+
+namespace mapnbv_ros {
+
+class FusionNodelet : public nodelet::Nodelet {
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    mapnbv::FusionConfig config;
+    try {
+      mapnbv::ConfigReader params = paramReader(pnh);
+      params.require("robot_id", &robot_id_);
+      params.get("world_frame", &world_frame_);
+      params.get("octomap_every", &octomap_every_);
+      config = mapnbv::FusionConfig::fromConfig(params);
+      params.rejectUnknownKeys();
+      params.checkNonNegative("robot_id", robot_id_);
+      params.checkRange("octomap_every", octomap_every_, 1, 1000000);
+    } catch (const mapnbv::InputError& e) {
+      NODELET_FATAL("fusion: %s", e.what());
+      throw;
+    }
+    fusion_ = std::make_unique<mapnbv::ObservationFusion>(config);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("fused_cloud", 2, true);
+    octomap_pub_ = nh.advertise<mapnbv_msgs::OctomapBinary>("octomap", 2, true);
+    status_pub_ = nh.advertise<mapnbv_msgs::FusionStatus>("fusion_status", 10, true);
+    share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10);
+    own_sub_ = nh.subscribe<mapnbv_msgs::Observation>("observation", 10,
+                                                      [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, true); });
+    neighbour_sub_ = nh.subscribe<mapnbv_msgs::Observation>("neighbour_observations", 50,
+                                                            [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, false); });
+    NODELET_INFO("fusion for robot %d: voxel %.3f m, octomap %.3f m (object size %.2f m)", robot_id_,
+                 config.effectiveVoxelSize(), config.effectiveOctomapResolution(), config.object_size);
+  }
+
+  void onObservation(const mapnbv_msgs::Observation::ConstPtr& msg, bool own) {
+    if (!own && static_cast<int>(msg->robot_id) == robot_id_) return;  // our own, echoed back
+    if (own && static_cast<int>(msg->robot_id) != robot_id_) {
+      NODELET_ERROR("fusion: own observation topic carries robot_id %u, expected %d; dropped", msg->robot_id, robot_id_);
+      ++rejected_;
+      return;
+    }
+    mapnbv::Observation obs;
+    try {
+      obs.robot_id = static_cast<int>(msg->robot_id);
+      obs.sequence = msg->sequence;
+      obs.stamp = msg->header.stamp.toSec();
+      obs.sensor_origin = Eigen::Vector3d(msg->sensor_origin.x, msg->sensor_origin.y, msg->sensor_origin.z);
+      if (!obs.sensor_origin.allFinite()) throw mapnbv::InputError("observation.sensor_origin", "is not finite");
+      if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
+        throw mapnbv::InputError("observation", "frame '" + msg->header.frame_id + "', expected '" + world_frame_ + "'");
+      obs.object_points = fromPointCloud2(msg->object_cloud, "observation.object_cloud");
+      obs.scene_points = fromPointCloud2(msg->scene_cloud, "observation.scene_cloud");
+      obs.free_ray_ends = fromPointCloud2(msg->free_ray_ends, "observation.free_ray_ends");
+    } catch (const mapnbv::InputError& e) {
+      NODELET_ERROR("fusion: rejected observation from robot %u: %s", msg->robot_id, e.what());
+      ++rejected_;
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!fusion_->integrate(obs)) return;  // duplicate delivery
+    if (own) share_pub_.publish(msg);
+    ++updates_;
+    publish(msg->header.stamp);
+  }
+
+  void publish(const ros::Time& stamp) {
+    cloud_pub_.publish(toPointCloud2(fusion_->objectCloud().points(), world_frame_, stamp));
+    if (updates_ % octomap_every_ == 0) {
+      mapnbv_msgs::OctomapBinary m;
+      m.header.frame_id = world_frame_;
+      m.header.stamp = stamp;
+      m.id = "OcTree";
+      m.resolution = fusion_->occupancy().resolution();
+      m.num_occupied = static_cast<uint32_t>(fusion_->occupancy().numOccupied());
+      const std::string data = fusion_->occupancy().toBinary();
+      m.data.assign(data.begin(), data.end());
+      octomap_pub_.publish(m);
+    }
+    mapnbv_msgs::FusionStatus s;
+    s.header.stamp = stamp;
+    s.header.frame_id = world_frame_;
+    s.robot_id = robot_id_;
+    for (const auto& kv : fusion_->observationsPerRobot()) {
+      if (kv.first == robot_id_) s.own_observations = kv.second;
+      else s.neighbour_observations += kv.second;
+      if (kv.first >= 0 && kv.first < 100000) {
+        if (s.observations_per_robot.size() <= static_cast<size_t>(kv.first)) s.observations_per_robot.resize(kv.first + 1, 0);
+        s.observations_per_robot[kv.first] = kv.second;
+      }
+    }
+    s.points_seen = static_cast<uint32_t>(fusion_->pointsSeen());
+    s.rejected_inputs = rejected_;
+    status_pub_.publish(s);
+  }
+
+  int robot_id_ = 0;
+  std::string world_frame_ = "world";
+  int octomap_every_ = 1;
+  std::unique_ptr<mapnbv::ObservationFusion> fusion_;
+  ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_;
+  ros::Subscriber own_sub_, neighbour_sub_;
+  std::mutex mutex_;
+  std::uint64_t updates_ = 0;
+  std::uint32_t rejected_ = 0;
+};
+
+}  // namespace mapnbv_ros
+
+PLUGINLIB_EXPORT_CLASS(mapnbv_ros::FusionNodelet, nodelet::Nodelet)
