@@ -34,7 +34,7 @@ target_link_libraries(ring_mission mapnbv_ros ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
-  target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES})
+  target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()
 
 install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node ring_mission

@@ -1,0 +1,16 @@
+cmake_minimum_required(VERSION 3.10)
+project(mapnbv_integration_tests)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED)
+catkin_package()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(catkin REQUIRED COMPONENTS roscpp rostest sensor_msgs mapnbv_msgs mapnbv_core mapnbv_ros)
+  include_directories(${catkin_INCLUDE_DIRS})
+  # Each scenario folder: <name>/<name>.test, its config and meshes, and test_<name>.cc.
+  foreach(scenario sensing_two_robots)
+    add_rostest_gtest(test_${scenario} ${scenario}/${scenario}.test ${scenario}/test_${scenario}.cc)
+    target_link_libraries(test_${scenario} ${catkin_LIBRARIES})
+    add_dependencies(test_${scenario} ${catkin_EXPORTED_TARGETS})
+  endforeach()
+endif()
