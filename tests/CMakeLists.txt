@@ -13,4 +13,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${scenario} ${catkin_LIBRARIES})
     add_dependencies(test_${scenario} ${catkin_EXPORTED_TARGETS})
   endforeach()
+  # Command-line scenarios (their own master, no roslaunch): Python unittest via rosunit.
+  foreach(scenario bad_inputs)
+    catkin_run_tests_target(pyunit ${scenario} pyunit-${scenario}.xml
+      COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}/test_${scenario}.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${scenario}.xml"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${scenario})
+  endforeach()
 endif()

@@ -48,6 +48,13 @@ TEST(Config, UnknownKeyIsRejected) {
   EXPECT_NE(top.find("robtos"), std::string::npos) << top;
 }
 
+TEST(Config, RepeatedKeyIsRejected) {
+  const std::string dir = test::tempDir("cfg_repeat");
+  const std::string e = errorOf(dir, sceneYaml("  width: 32\n"));
+  EXPECT_NE(e.find("camera:width"), std::string::npos) << e;
+  EXPECT_NE(e.find("more than once"), std::string::npos) << e;
+}
+
 TEST(Config, NegativeFovAndBadValuesAreRejected) {
   const std::string dir = test::tempDir("cfg_values");
   EXPECT_NE(errorOf(dir, sceneYaml("  hfov_deg: -30\n")).find("camera:hfov_deg"), std::string::npos);

@@ -23,6 +23,14 @@ ConfigReader::ConfigReader(const YAML::Node& node, std::string where)
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     throw InputError(where_, "expected a map of keys, got " + describe(node_));
   }
+  // yaml-cpp keeps the first of repeated keys silently; a repeated key is almost always a mistake.
+  if (node_ && node_.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second) throw InputError(where_ + ":" + k, "key appears more than once");
+    }
+  }
 }
 
 ConfigReader ConfigReader::fromFile(const std::string& path) {

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Bad input to the simulator node: each case must exit non-zero with a message naming the file
+or key and what was expected. Starts its own ROS master on a free port (no roslaunch)."""
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BOX = os.path.join(HERE, "..", "sensing_two_robots", "target_box.obj")
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+class SimulatorBadInput(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.port = free_port()
+        cls.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % cls.port, ROS_IP="127.0.0.1")
+        cls.master = subprocess.Popen(["rosmaster", "--core", "-p", str(cls.port)], env=cls.env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 20
+        while time.time() < deadline:
+            with socket.socket() as s:
+                if s.connect_ex(("127.0.0.1", cls.port)) == 0:
+                    break
+            time.sleep(0.1)
+        cls.dir = tempfile.mkdtemp(prefix="mapnbv_bad_inputs_")
+        shutil.copy(BOX, os.path.join(cls.dir, "box.obj"))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.master.terminate()
+        cls.master.wait(10)
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def run_sim(self, yaml_text, name):
+        path = os.path.join(self.dir, name + ".yaml")
+        with open(path, "w") as f:
+            f.write(yaml_text)
+        p = subprocess.run(["rosrun", "mapnbv_ros", "simulator_node", "__name:=sim_" + name, "_config_file:=" + path],
+                           env=self.env, capture_output=True, text=True, timeout=60)
+        return p.returncode, p.stdout + p.stderr, path
+
+    def expect_failure(self, yaml_text, name, *fragments):
+        code, out, path = self.run_sim(yaml_text, name)
+        self.assertNotEqual(code, 0, "simulator accepted bad input %s:\n%s" % (name, out))
+        for frag in fragments:
+            self.assertIn(frag, out, "message for %s should mention %r:\n%s" % (name, frag, out))
+        return out
+
+    def scene(self, mesh="box.obj", camera=""):
+        return "scene:\n  target:\n    mesh: %s\ncamera:\n  width: 32\n  height: 24\n%s" % (mesh, camera)
+
+    def test_missing_mesh(self):
+        self.expect_failure(self.scene("nope.obj"), "missing_mesh", "nope.obj", "does not exist")
+
+    def test_corrupt_mesh(self):
+        with open(os.path.join(self.dir, "corrupt.ply"), "wb") as f:
+            f.write(b"ply\nformat binary_little_endian 1.0\nelement vertex 99\nproperty float x\n"
+                    b"property float y\nproperty float z\nelement face 9\n"
+                    b"property list uchar int vertex_indices\nend_header\n\x01")
+        self.expect_failure(self.scene("corrupt.ply"), "corrupt_mesh", "corrupt.ply")
+
+    def test_unknown_format(self):
+        with open(os.path.join(self.dir, "mesh.xyzw"), "w") as f:
+            f.write("1 2 3\n")
+        self.expect_failure(self.scene("mesh.xyzw"), "unknown_format", "mesh.xyzw", "unknown mesh format")
+
+    def test_negative_fov(self):
+        self.expect_failure(self.scene(camera="  hfov_deg: -60\n"), "negative_fov", "camera:hfov_deg")
+
+    def test_wrong_type_and_unknown_key(self):
+        self.expect_failure(self.scene(camera="  max_range: far\n"), "wrong_type", "camera:max_range", "a number")
+        self.expect_failure(self.scene() + "motoin:\n  mode: fly\n", "unknown_key", "motoin", "unknown key")
+
+    def test_missing_config_file(self):
+        p = subprocess.run(["rosrun", "mapnbv_ros", "simulator_node", "__name:=sim_no_file",
+                            "_config_file:=" + os.path.join(self.dir, "absent.yaml")],
+                           env=self.env, capture_output=True, text=True, timeout=60)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("absent.yaml", p.stdout + p.stderr)
+        code, out, _ = self.run_sim("", "empty")  # empty YAML: no scene
+        self.assertNotEqual(code, 0)
+        self.assertIn("scene", out)
+
+if __name__ == "__main__":
+    import rosunit
+    rosunit.unitrun("mapnbv_integration_tests", "bad_inputs", SimulatorBadInput, sysargs=sys.argv)
