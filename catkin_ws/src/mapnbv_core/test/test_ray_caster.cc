@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv/sim/ray_caster.h"
@@ -90,4 +92,48 @@ TEST(RayCaster, CastRaysReportsDistanceAndOutwardNormal) {
   EXPECT_NEAR(hits[1].distance, 1.0f, 1e-5);
   EXPECT_GT(hits[1].normal.dot(Eigen::Vector3f::UnitX()), 0.f);  // inside: face points away
   EXPECT_TRUE(std::isinf(hits[2].distance));
+}
+
+TEST(DepthSegmentation, InvalidPixelsAreDroppedAndLabelsSelectTheTarget) {
+  const CameraModel cam = CameraModel::fromHorizontalFov(4, 1, M_PI / 2, 0.1, 10.0);
+  DepthImage depth(4, 1);
+  LabelImage labels(4, 1, static_cast<std::uint8_t>(Label::kTarget));
+  depth.data = {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity(), 50.f, 2.f};
+  labels.at(2, 0) = static_cast<std::uint8_t>(Label::kTarget);
+  SegmentationConfig cfg;
+  cfg.scene_stride = 1;
+  cfg.free_stride = 1;
+  const SegmentedFrame f = segmentDepth(cam, depth, &labels, cameraLookingAlongX({0, 0, 0}), cfg);
+  ASSERT_EQ(f.object_points.size(), 1u);       // only the 2 m pixel
+  EXPECT_NEAR(f.object_points[0].x(), 2.0f, 1e-5);
+  EXPECT_EQ(f.dropped_invalid, 3);             // NaN, too close, beyond max range
+  EXPECT_EQ(f.free_rays_end.size(), 1u);       // the 50 m pixel clears space up to 10 m
+  EXPECT_NEAR(f.free_rays_end[0].x(), 10.0f, 1e-4);
+  labels.at(3, 0) = static_cast<std::uint8_t>(Label::kObstacle);
+  const SegmentedFrame g = segmentDepth(cam, depth, &labels, cameraLookingAlongX({0, 0, 0}), cfg);
+  EXPECT_TRUE(g.object_points.empty());        // obstacles are not the object...
+  EXPECT_EQ(g.scene_points.size(), 1u);        // ...but they are in the scene cloud (OctoMap)
+}
+
+TEST(DepthSegmentation, WithoutLabelsABoxFilterSelectsTheObject) {
+  RayCaster rc;
+  rc.addMesh(test::box({4, -1, 0}, {5, 1, 2}), Label::kTarget);      // object
+  rc.addMesh(test::box({-50, -50, -1}, {50, 50, 0}), Label::kGround);  // ground slab
+  rc.commit();
+  const CameraModel cam = CameraModel::fromHorizontalFov(64, 48, M_PI / 2, 0.1, 30);
+  DepthImage depth;
+  rc.render(cam, cameraLookingAlongX({0, 0, 1}), &depth, nullptr);
+  SegmentationConfig cfg;
+  cfg.use_labels = false;               // a real camera without a mask
+  cfg.box_min = Eigen::Vector3d(-100, -100, 0.05);  // drop the ground
+  cfg.box_max = Eigen::Vector3d(100, 100, 100);
+  const SegmentedFrame f = segmentDepth(cam, depth, nullptr, cameraLookingAlongX({0, 0, 1}), cfg);
+  ASSERT_FALSE(f.object_points.empty());
+  for (const auto& p : f.object_points) ASSERT_GT(p.z(), 0.05f);
+  int on_face = 0;
+  for (const auto& p : f.object_points) on_face += std::abs(p.x() - 4.f) < 1e-3f;
+  EXPECT_EQ(on_face, static_cast<int>(f.object_points.size()));
+  EXPECT_THROW(segmentDepth(CameraModel::fromHorizontalFov(32, 48, M_PI / 2), depth, nullptr,
+                            cameraLookingAlongX({0, 0, 1}), cfg),
+               InputError);  // image size disagrees with camera_info
 }

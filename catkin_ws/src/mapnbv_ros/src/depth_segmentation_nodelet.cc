@@ -53,7 +53,7 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
     }
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-    observation_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation", 10);
+    observation_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation", 10, true);
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("segmented_cloud", 2);
     depth_sub_.subscribe(nh, "camera/depth/image_raw", 5);
     info_sub_.subscribe(nh, "camera/depth/camera_info", 5);

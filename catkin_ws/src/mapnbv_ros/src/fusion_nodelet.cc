@@ -42,7 +42,8 @@ class FusionNodelet : public nodelet::Nodelet {
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("fused_cloud", 2, true);
     octomap_pub_ = nh.advertise<mapnbv_msgs::OctomapBinary>("octomap", 2, true);
     status_pub_ = nh.advertise<mapnbv_msgs::FusionStatus>("fusion_status", 10, true);
-    share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10);
+    // Latched: a neighbour that connects late still gets our latest observation.
+    share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10, true);
     own_sub_ = nh.subscribe<mapnbv_msgs::Observation>("observation", 10,
                                                       [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, true); });
     neighbour_sub_ = nh.subscribe<mapnbv_msgs::Observation>("neighbour_observations", 50,
