@@ -19,6 +19,8 @@ find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(ompl REQUIRED)
+find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
 find_package(Threads REQUIRED)
 
 set(CORE_SOURCES
@@ -36,7 +38,15 @@ set(CORE_SOURCES
   src/mapping/scene_occupancy.cc
   src/mapping/point_cloud_io.cc
   src/mapping/observation_fusion.cc
+  src/planning/candidate_views.cc
+  src/planning/communication_graph.cc
+  src/planning/visibility.cc
+  src/planning/path_planner.cc
+  src/planning/nbv_planner.cc
   src/metrics/reconstruction_metrics.cc
+  src/completion/normalization.cc
+  src/completion/point_sampling.cc
+  src/completion/npy_io.cc
 )
 
 if(catkin_FOUND)
@@ -54,12 +64,13 @@ add_library(mapnbv_core SHARED ${CORE_SOURCES})
 target_include_directories(mapnbv_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(mapnbv_core PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::OpenMP_CXX Threads::Threads
-  PRIVATE embree assimp)
+  PRIVATE embree assimp ${OMPL_LIBRARIES} ${QHULL_R_LIBRARY})
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
-foreach(tool benchmark_sensing mesh_info)
+foreach(tool benchmark_sensing mesh_info make_completion_data)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
@@ -67,7 +78,7 @@ endforeach()
 
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
-  test_config test_mesh_io test_simulator)
+  test_config test_mesh_io test_simulator test_planning test_completion)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

@@ -1,0 +1,101 @@
+#pragma once
+// One MAP-NBV decision of robot r_i (paper Algorithm 1, lines 7-9):
+//  - candidate views around the predicted cloud;
+//  - information gain of a candidate phi: the predicted voxels phi would see (hidden point
+//    removal over predicted + observed points, restricted to the camera's FOV and range) that
+//    the robot's subgraph has not observed and that lower-ID neighbours have not claimed this
+//    round. This is the paper's I(xi_i U phi) - I_seen: what the subgraph has observed covers
+//    the trajectories flown so far (their observations are shared and fused), and the claims
+//    of the lower-ID members cover the views they chose this round, so only the new part of
+//    I(xi_i U phi) counts;
+//  - selection: among feasible candidates with gain >= lambda * max gain, the one with the
+//    shortest path (RRT-Connect, or Euclidean distance in the free-floating camera setup).
+//    Candidates are planned in order of straight-line distance (a lower bound on path length),
+//    stopping once none left can beat the best path. When every candidate above the threshold
+//    is unreachable, the maximum is recomputed over the remaining ones; if nothing is
+//    reachable the decision says so and the robot holds position.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapnbv/common/config_reader.h"
+#include "mapnbv/mapping/scene_occupancy.h"
+#include "mapnbv/mapping/voxel_cloud.h"
+#include "mapnbv/planning/candidate_views.h"
+#include "mapnbv/planning/path_planner.h"
+#include "mapnbv/planning/visibility.h"
+#include "mapnbv/sensing/camera_model.h"
+
+namespace mapnbv {
+
+// What a robot broadcasts to its subgraph after deciding (paper line 11).
+struct Claim {
+  int robot_id = 0;
+  int round = 0;
+  CandidateView view;
+  std::vector<VoxelKey> voxels;  // predicted voxels the view is expected to observe
+};
+
+struct NbvPlannerConfig {
+  CandidateViewConfig candidates;
+  VisibilityConfig visibility;
+  PathPlannerConfig path;
+  CameraConfig camera;
+  double camera_pitch = 0.0;   // rad, camera mount (0: the paper's horizontal views)
+  double voxel_size = 0.2;     // metres, as the fusion's voxel cloud
+  double lambda = 0.9;         // information gain threshold (authors' code: 0.9)
+  std::string distance = "path";  // path (RRT-Connect through the OctoMap) | euclidean
+  int threads = 0;             // 0 = OpenMP default
+
+  // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads and the sub-maps
+  // candidates, visibility, path_planner, camera; rejects unknown keys.
+  static NbvPlannerConfig fromConfig(ConfigReader& reader);
+};
+
+struct CandidateEvaluation {
+  CandidateView view;
+  std::vector<VoxelKey> new_voxels;  // visible, unobserved, unclaimed predicted voxels
+  std::size_t gain = 0;
+  double straight_line = 0.0;
+  bool planned = false;
+  bool feasible = false;
+  double distance = 0.0;  // control effort when planned and feasible
+  PlannedPath path;
+};
+
+struct NbvDecision {
+  enum class Status { kChosen, kNoGain, kNoFeasibleCandidate };
+  Status status = Status::kNoGain;
+  int index = -1;  // into candidates
+  std::size_t max_gain = 0;
+  std::vector<CandidateEvaluation> candidates;
+  double planning_ms = 0.0;
+  int paths_planned = 0;
+
+  const CandidateEvaluation& chosen() const { return candidates.at(index); }
+  std::string describe() const;
+};
+
+class NbvPlanner {
+ public:
+  explicit NbvPlanner(const NbvPlannerConfig& config);
+
+  // `occupancy` may be null when distance == euclidean. Throws InputError on an empty
+  // prediction (nothing to plan around).
+  NbvDecision decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
+                     const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
+
+  // The gain part alone (also used by the centralized strategies).
+  std::vector<CandidateEvaluation> evaluateGains(const std::vector<CandidateView>& views, const PointCloud& observed,
+                                                 const PointCloud& predicted, const std::vector<Claim>& claims) const;
+  const NbvPlannerConfig& config() const { return config_; }
+  Transform cameraPose(const CandidateView& v) const;
+
+ private:
+  NbvPlannerConfig config_;
+  CameraModel camera_;
+  Transform T_base_camera_;
+  std::unique_ptr<VisibilityEstimator> visibility_;
+};
+
+}  // namespace mapnbv

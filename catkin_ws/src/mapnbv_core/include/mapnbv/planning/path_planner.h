@@ -1,0 +1,53 @@
+#pragma once
+// Control effort d(phi, phi_t) (paper Section IV-B): length of a collision-free path from the
+// current pose to a candidate view, planned with OMPL's RRT-Connect through the scene OctoMap.
+// Occupied cells are inflated by the robot radius; unknown cells near the object (inside its
+// predicted bounding box grown by a margin) count as occupied, so paths never cut through
+// unseen parts of the object. Straight segments that are free are taken as they are.
+#include <optional>
+#include <vector>
+
+#include "mapnbv/common/config_reader.h"
+#include "mapnbv/mapping/scene_occupancy.h"
+
+namespace mapnbv {
+
+struct PathPlannerConfig {
+  double robot_radius = 0.5;        // metres
+  double unknown_margin = 0.5;      // metres around the predicted object's box
+  double bounds_margin = 10.0;      // planning volume = predicted box grown by this (metres)
+  double min_height = 0.5;          // metres above the lowest allowed z (ground)
+  double ground_height = 0.0;
+  int max_iterations = 4000;        // RRT-Connect iterations per query (deterministic budget)
+  double max_time = 0.5;            // wall seconds per query (safety cap)
+  double check_resolution = 0.25;   // metres between collision checks along edges
+  int simplify_iterations = 50;
+
+  static PathPlannerConfig fromConfig(ConfigReader& reader);
+};
+
+struct PlannedPath {
+  std::vector<Eigen::Vector3d> waypoints;  // start ... goal
+  double length = 0.0;
+};
+
+class PathPlanner {
+ public:
+  PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box, const PathPlannerConfig& config);
+
+  bool isFree(const Eigen::Vector3d& p) const;
+  bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // Shortest path found within the budget; nullopt if the goal (or start) is blocked or no path
+  // was found (the candidate is infeasible).
+  std::optional<PlannedPath> plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
+  const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+
+ private:
+  const SceneOccupancy& occupancy_;
+  Eigen::AlignedBox3d unknown_box_, bounds_;
+  PathPlannerConfig config_;
+};
+
+double pathLength(const std::vector<Eigen::Vector3d>& waypoints);
+
+}  // namespace mapnbv

@@ -1,0 +1,171 @@
+#include "mapnbv/planning/nbv_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <unordered_set>
+
+#include <omp.h>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/common/transforms.h"
+
+namespace mapnbv {
+
+NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
+  NbvPlannerConfig c;
+  r.get("lambda", &c.lambda);
+  r.get("distance", &c.distance);
+  r.get("voxel_size", &c.voxel_size);
+  double pitch_deg = 0.0;
+  r.get("camera_pitch_deg", &pitch_deg);
+  c.camera_pitch = pitch_deg * M_PI / 180.0;
+  r.get("threads", &c.threads);
+  ConfigReader cand = r.child("candidates");
+  c.candidates = CandidateViewConfig::fromConfig(cand);
+  cand.rejectUnknownKeys();
+  ConfigReader vis = r.child("visibility");
+  c.visibility = VisibilityConfig::fromConfig(vis);
+  vis.rejectUnknownKeys();
+  ConfigReader path = r.child("path_planner");
+  c.path = PathPlannerConfig::fromConfig(path);
+  path.rejectUnknownKeys();
+  ConfigReader cam = r.child("camera");
+  c.camera = CameraConfig::fromConfig(cam);
+  r.checkRange("lambda", c.lambda, 0.0, 1.0);
+  r.checkOneOf("distance", c.distance, {"path", "euclidean"});
+  r.checkPositive("voxel_size", c.voxel_size);
+  r.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
+  c.visibility.point_spacing = c.voxel_size;
+  return c;
+}
+
+std::string NbvDecision::describe() const {
+  std::ostringstream s;
+  switch (status) {
+    case Status::kChosen:
+      s << "view " << index << " gain " << chosen().gain << "/" << max_gain << " distance " << chosen().distance << " m";
+      break;
+    case Status::kNoGain: s << "no candidate view would see anything new"; break;
+    case Status::kNoFeasibleCandidate: s << "no candidate view with gain is reachable: holding position"; break;
+  }
+  s << " (" << candidates.size() << " candidates, " << paths_planned << " paths planned, " << planning_ms << " ms)";
+  return s.str();
+}
+
+NbvPlanner::NbvPlanner(const NbvPlannerConfig& config)
+    : config_(config), camera_(CameraModel::fromConfig(config.camera)), visibility_(VisibilityEstimator::create(config.visibility)) {
+  T_base_camera_ = Transform::Identity();
+  T_base_camera_.linear() =
+      Eigen::AngleAxisd(config.camera_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * opticalToBodyRotation();
+}
+
+Transform NbvPlanner::cameraPose(const CandidateView& v) const { return v.pose() * T_base_camera_; }
+
+std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<CandidateView>& views,
+                                                           const PointCloud& observed, const PointCloud& predicted,
+                                                           const std::vector<Claim>& claims) const {
+  VoxelCloud observed_voxels(config_.voxel_size);
+  observed_voxels.insert(observed);
+  std::unordered_set<VoxelKey, VoxelKeyHash> claimed;
+  for (const auto& c : claims) claimed.insert(c.voxels.begin(), c.voxels.end());
+  // Observed points occlude too: visibility runs on predicted + observed, gain counts predicted.
+  PointCloud all = predicted;
+  all.insert(all.end(), observed.begin(), observed.end());
+  const int num_predicted = static_cast<int>(predicted.size());
+
+  std::vector<CandidateEvaluation> out(views.size());
+  const int n = static_cast<int>(views.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(config_.threads > 0 ? config_.threads : omp_get_max_threads())
+  for (int k = 0; k < n; ++k) {
+    CandidateEvaluation& e = out[k];
+    e.view = views[k];
+    const std::vector<int> vis = visibility_->visible(all, camera_, cameraPose(views[k]));
+    std::unordered_set<VoxelKey, VoxelKeyHash> keys;
+    for (int i : vis) {
+      if (i >= num_predicted) continue;
+      const VoxelKey key = observed_voxels.keyOf(predicted[i]);
+      if (!observed_voxels.containsKey(key) && !claimed.count(key)) keys.insert(key);
+    }
+    e.new_voxels.assign(keys.begin(), keys.end());
+    // Sorted: the claim a robot broadcasts is then independent of hash order (determinism).
+    std::sort(e.new_voxels.begin(), e.new_voxels.end(), [](const VoxelKey& a, const VoxelKey& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    e.gain = e.new_voxels.size();
+  }
+  return out;
+}
+
+NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
+                               const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  NbvDecision d;
+  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates);
+  d.candidates = evaluateGains(views, observed, predicted, lower_id_claims);
+  const Eigen::Vector3d here = current_pose.translation();
+  for (auto& c : d.candidates) c.straight_line = (c.view.position - here).norm();
+
+  std::unique_ptr<PathPlanner> planner;
+  const bool use_paths = config_.distance == "path";
+  if (use_paths) {
+    if (!occupancy) throw InputError("occupancy", "path distances need the scene OctoMap");
+    Eigen::AlignedBox3d box;
+    for (const auto& p : predicted) box.extend(p.cast<double>());
+    planner = std::make_unique<PathPlanner>(*occupancy, box, config_.path);
+  }
+
+  std::vector<char> excluded(d.candidates.size(), 0);  // found unreachable
+  while (true) {
+    std::size_t max_gain = 0;
+    for (size_t k = 0; k < d.candidates.size(); ++k)
+      if (!excluded[k]) max_gain = std::max(max_gain, d.candidates[k].gain);
+    if (d.max_gain == 0) d.max_gain = max_gain;
+    if (max_gain == 0) {
+      d.status = d.max_gain == 0 ? NbvDecision::Status::kNoGain : NbvDecision::Status::kNoFeasibleCandidate;
+      break;
+    }
+    std::vector<int> eligible;
+    for (size_t k = 0; k < d.candidates.size(); ++k)
+      if (!excluded[k] && d.candidates[k].gain > 0 && d.candidates[k].gain >= config_.lambda * max_gain)
+        eligible.push_back(static_cast<int>(k));
+    std::stable_sort(eligible.begin(), eligible.end(),
+                     [&](int a, int b) { return d.candidates[a].straight_line < d.candidates[b].straight_line; });
+    int best = -1;
+    for (int k : eligible) {
+      CandidateEvaluation& c = d.candidates[k];
+      if (best >= 0 && c.straight_line >= d.candidates[best].distance) break;  // cannot be shorter
+      c.planned = true;
+      if (use_paths) {
+        ++d.paths_planned;
+        const auto path = planner->plan(here, c.view.position);
+        c.feasible = path.has_value();
+        if (c.feasible) {
+          c.path = *path;
+          c.distance = path->length;
+        }
+      } else {
+        c.feasible = true;
+        c.path.waypoints = {here, c.view.position};
+        c.distance = c.path.length = c.straight_line;
+      }
+      if (!c.feasible) {
+        excluded[k] = 1;
+        continue;
+      }
+      if (best < 0 || c.distance < d.candidates[best].distance) best = k;
+    }
+    if (best >= 0) {
+      d.status = NbvDecision::Status::kChosen;
+      d.index = best;
+      break;
+    }
+    // Everything above the threshold is unreachable: threshold again over the rest.
+  }
+  d.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+}  // namespace mapnbv

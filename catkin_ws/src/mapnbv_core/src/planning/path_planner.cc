@@ -1,0 +1,181 @@
+#include "mapnbv/planning/path_planner.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+namespace mapnbv {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+PathPlannerConfig PathPlannerConfig::fromConfig(ConfigReader& r) {
+  PathPlannerConfig c;
+  r.get("robot_radius", &c.robot_radius);
+  r.get("unknown_margin", &c.unknown_margin);
+  r.get("bounds_margin", &c.bounds_margin);
+  r.get("min_height", &c.min_height);
+  r.get("ground_height", &c.ground_height);
+  r.get("max_iterations", &c.max_iterations);
+  r.get("max_time", &c.max_time);
+  r.get("check_resolution", &c.check_resolution);
+  r.get("simplify_iterations", &c.simplify_iterations);
+  r.checkNonNegative("robot_radius", c.robot_radius);
+  r.checkNonNegative("unknown_margin", c.unknown_margin);
+  r.checkPositive("bounds_margin", c.bounds_margin);
+  r.checkRange("max_iterations", c.max_iterations, 1, 10000000);
+  r.checkPositive("max_time", c.max_time);
+  r.checkPositive("check_resolution", c.check_resolution);
+  r.checkRange("simplify_iterations", c.simplify_iterations, 0, 100000);
+  return c;
+}
+
+namespace {
+
+Eigen::Vector3d toEigen(const ob::State* s) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  return Eigen::Vector3d(v->values[0], v->values[1], v->values[2]);
+}
+
+// Edges are checked exactly as PathPlanner::segmentFree does, so planned, simplified and
+// re-checked paths agree.
+class SegmentValidator : public ob::MotionValidator {
+ public:
+  SegmentValidator(const ob::SpaceInformationPtr& si, const PathPlanner& p) : ob::MotionValidator(si), p_(p) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    return p_.segmentFree(toEigen(a), toEigen(b));
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
+    const Eigen::Vector3d pa = toEigen(a), pb = toEigen(b);
+    const int steps = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / 0.1)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      if (!p_.segmentFree(pa + (pb - pa) * ((k - 1.0) / steps), pa + (pb - pa) * t)) {
+        last_valid.second = (k - 1.0) / steps;
+        if (last_valid.first) si_->getStateSpace()->interpolate(a, b, last_valid.second, last_valid.first);
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const PathPlanner& p_;
+};
+
+}  // namespace
+
+double pathLength(const std::vector<Eigen::Vector3d>& w) {
+  double l = 0.0;
+  for (size_t i = 1; i < w.size(); ++i) l += (w[i] - w[i - 1]).norm();
+  return l;
+}
+
+PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box,
+                         const PathPlannerConfig& config)
+    : occupancy_(occupancy), config_(config) {
+  unknown_box_ = predicted_box;
+  unknown_box_.min().array() -= config.unknown_margin;
+  unknown_box_.max().array() += config.unknown_margin;
+  bounds_ = predicted_box;
+  bounds_.min().array() -= config.bounds_margin;
+  bounds_.max().array() += config.bounds_margin;
+  bounds_.min().z() = std::max(bounds_.min().z(), config.ground_height + config.min_height);
+  if (bounds_.max().z() <= bounds_.min().z()) bounds_.max().z() = bounds_.min().z() + config.bounds_margin;
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // OMPL seeds its generators from one global seed, settable once: fixed, so the same mission
+  // plans the same paths (the seed must be set before OMPL creates any generator).
+  static std::once_flag seeded;
+  std::call_once(seeded, [] { ompl::RNG::setSeed(20230901); });
+}
+
+bool PathPlanner::isFree(const Eigen::Vector3d& p) const {
+  if (!p.allFinite() || !bounds_.contains(p)) return false;
+  const double res = occupancy_.resolution();
+  const double r = config_.robot_radius;
+  const int n = static_cast<int>(std::ceil(r / res));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) {
+        const Eigen::Vector3d d(i * res, j * res, k * res);
+        if (d.norm() > r + 0.5 * res) continue;
+        const Eigen::Vector3d q = p + d;
+        const Occupancy o = occupancy_.query(q);
+        if (o == Occupancy::kOccupied) return false;
+        if (o == Occupancy::kUnknown && unknown_box_.contains(q)) return false;
+      }
+  return true;
+}
+
+bool PathPlanner::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const double len = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / config_.check_resolution)));
+  for (int s = 0; s <= steps; ++s)
+    if (!isFree(a + (b - a) * (static_cast<double>(s) / steps))) return false;
+  return true;
+}
+
+std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {
+  if (!isFree(goal)) return std::nullopt;
+  if (segmentFree(start, goal)) return PlannedPath{{start, goal}, (goal - start).norm()};
+  if (!isFree(start)) return std::nullopt;  // cannot leave a blocked start by planning
+
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds b(3);
+  for (int i = 0; i < 3; ++i) {
+    b.setLow(i, bounds_.min()[i]);
+    b.setHigh(i, bounds_.max()[i]);
+  }
+  space->setBounds(b);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([this](const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    return isFree(Eigen::Vector3d(v->values[0], v->values[1], v->values[2]));
+  });
+  const double extent = (bounds_.max() - bounds_.min()).norm();
+  si->setStateValidityCheckingResolution(std::min(1.0, config_.check_resolution / extent));
+  si->setMotionValidator(std::make_shared<SegmentValidator>(si, *this));
+  si->setup();
+  ob::ScopedState<ob::RealVectorStateSpace> s(space), g(space);
+  for (int i = 0; i < 3; ++i) {
+    s[i] = start[i];
+    g[i] = goal[i];
+  }
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s, g);
+  og::RRTConnect rrt(si);
+  rrt.setProblemDefinition(pdef);
+  rrt.setRange(std::max(config_.robot_radius * 4, extent / 20));
+  rrt.setup();
+  // Deterministic budget: count termination checks (one per iteration), with a wall-time cap.
+  int iterations = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  ob::PlannerTerminationCondition ptc([&] {
+    return ++iterations > config_.max_iterations ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > config_.max_time;
+  });
+  if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  og::PathSimplifier simplifier(si);
+  simplifier.reduceVertices(*path, config_.simplify_iterations);
+  simplifier.shortcutPath(*path, config_.simplify_iterations);
+  PlannedPath out;
+  for (const auto* st : path->getStates()) {
+    const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
+    out.waypoints.emplace_back(v->values[0], v->values[1], v->values[2]);
+  }
+  out.length = pathLength(out.waypoints);
+  return out;
+}
+
+}  // namespace mapnbv

@@ -1,0 +1,203 @@
+// Completion-network support: normalisation, fixed-size resampling, .npy I/O.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/completion/normalization.h"
+#include "mapnbv/completion/npy_io.h"
+#include "mapnbv/completion/point_sampling.h"
+#include "test_helpers.h"
+
+using namespace mapnbv;
+
+namespace {
+PointCloud randomCloud(int n, std::uint64_t seed, const Eigen::Vector3f& offset = Eigen::Vector3f::Zero(), float spread = 1.f) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-spread, spread);
+  PointCloud c;
+  for (int i = 0; i < n; ++i) c.emplace_back(Eigen::Vector3f(u(rng), 0.3f * u(rng), 2.f * u(rng)) + offset);
+  return c;
+}
+
+// Largest distance from a cloud point to its nearest sample (smaller = better coverage).
+float coverageRadius(const PointCloud& cloud, const PointCloud& samples) {
+  float worst = 0.f;
+  for (const auto& p : cloud) {
+    float best = std::numeric_limits<float>::infinity();
+    for (const auto& s : samples) best = std::min(best, (p - s).squaredNorm());
+    worst = std::max(worst, best);
+  }
+  return std::sqrt(worst);
+}
+
+bool sameClouds(const PointCloud& a, const PointCloud& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
+// Points of `out` identified by their index in `in` (clouds without duplicates).
+std::set<std::size_t> indicesOf(const PointCloud& in, const PointCloud& out) {
+  std::set<std::size_t> idx;
+  for (const auto& p : out) {
+    const auto it = std::find(in.begin(), in.end(), p);
+    EXPECT_TRUE(it != in.end());
+    idx.insert(static_cast<std::size_t>(it - in.begin()));
+  }
+  return idx;
+}
+}  // namespace
+
+TEST(Normalization, CentreIsBoxCentreAndScaleIsMaxDistance) {
+  const PointCloud c = {{0, 0, 0}, {2, 0, 0}, {0, 4, 0}, {0, 0, 1}};
+  const Normalization n = computeNormalization(c);
+  EXPECT_TRUE(n.centre.isApprox(Eigen::Vector3f(1, 2, 0.5f)));
+  // Farthest from (1, 2, 0.5): (0,0,0), (2,0,0), (0,4,0) or (2,4,...) all at sqrt(1 + 4 + 0.25).
+  EXPECT_NEAR(n.scale, std::sqrt(5.25f), 1e-6);
+}
+
+TEST(Normalization, RoundTripAndUnitBall) {
+  const PointCloud c = randomCloud(500, 3, Eigen::Vector3f(10.f, -4.f, 3.f), 7.f);
+  const Normalization n = computeNormalization(c);
+  const PointCloud nc = normalize(c, n);
+  float max_norm = 0.f;
+  for (const auto& p : nc) max_norm = std::max(max_norm, p.norm());
+  EXPECT_NEAR(max_norm, 1.f, 1e-6);
+  // The normalised cloud's box is centred at the origin.
+  Eigen::AlignedBox3f box;
+  for (const auto& p : nc) box.extend(p);
+  EXPECT_LT(box.center().norm(), 1e-5);
+  const PointCloud back = denormalize(nc, n);
+  ASSERT_EQ(back.size(), c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_LT((back[i] - c[i]).norm(), 1e-5f * 10.f) << i;
+  // A second cloud (e.g. the ground truth) maps with the same parameters and back.
+  const PointCloud other = randomCloud(50, 4, Eigen::Vector3f(9.f, -4.f, 2.f), 9.f);
+  const PointCloud other_back = denormalize(normalize(other, n), n);
+  for (std::size_t i = 0; i < other.size(); ++i) EXPECT_LT((other_back[i] - other[i]).norm(), 1e-4f);
+}
+
+TEST(Normalization, BadPartialCloudsThrow) {
+  EXPECT_THROW(computeNormalization({}), InputError);
+  try {
+    computeNormalization({});
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), "partial cloud");
+  }
+  EXPECT_THROW(computeNormalization({{1, 2, 3}, {1, 2, 3}}), InputError);
+  EXPECT_THROW(computeNormalization({{1, 2, 3}, {NAN, 0, 0}}), InputError);
+}
+
+TEST(PointSampling, FpsReturnsDistinctPoints) {
+  const PointCloud c = randomCloud(1000, 5);
+  const PointCloud s = farthestPointSample(c, 200, 1);
+  ASSERT_EQ(s.size(), 200u);
+  EXPECT_EQ(indicesOf(c, s).size(), 200u);
+  const PointCloud all = farthestPointSample(c, 1000, 1);
+  EXPECT_EQ(indicesOf(c, all).size(), 1000u);
+}
+
+TEST(PointSampling, FpsCoversBetterThanFirstPoints) {
+  // Cloud sorted along x: the first n points are all at one end.
+  PointCloud c = randomCloud(2000, 6);
+  std::sort(c.begin(), c.end(), [](const Point& a, const Point& b) { return a.x() < b.x(); });
+  const int n = 128;
+  const PointCloud first(c.begin(), c.begin() + n);
+  const PointCloud fps = farthestPointSample(c, n, 7);
+  const PointCloud rnd = randomSubset(c, n, 7);
+  EXPECT_LT(coverageRadius(c, fps), 0.5f * coverageRadius(c, first));
+  EXPECT_LT(coverageRadius(c, fps), coverageRadius(c, rnd));
+}
+
+TEST(PointSampling, DeterministicForSeed) {
+  const PointCloud c = randomCloud(800, 8);
+  EXPECT_TRUE(sameClouds(farthestPointSample(c, 100, 42), farthestPointSample(c, 100, 42)));
+  EXPECT_FALSE(sameClouds(farthestPointSample(c, 100, 42), farthestPointSample(c, 100, 43)));
+  EXPECT_TRUE(sameClouds(randomSubset(c, 100, 42), randomSubset(c, 100, 42)));
+  EXPECT_FALSE(sameClouds(randomSubset(c, 100, 42), randomSubset(c, 100, 43)));
+  EXPECT_TRUE(sameClouds(farthestPointSample(c, 1000, 9), farthestPointSample(c, 1000, 9)));
+}
+
+TEST(PointSampling, PadsSmallInputs) {
+  const PointCloud c = randomCloud(10, 9);
+  for (int which = 0; which < 2; ++which) {
+    const PointCloud s = which ? randomSubset(c, 64, 3) : farthestPointSample(c, 64, 3);
+    ASSERT_EQ(s.size(), 64u);
+    for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(s[i], c[i]);  // every input point once
+    for (const auto& p : s) EXPECT_NE(std::find(c.begin(), c.end(), p), c.end());
+    EXPECT_TRUE(sameClouds(s, which ? randomSubset(c, 64, 3) : farthestPointSample(c, 64, 3)));
+  }
+  EXPECT_EQ(farthestPointSample({{1, 2, 3}}, 5, 0).size(), 5u);
+  EXPECT_EQ(randomSubset(c, 5, 1).size(), 5u);
+  EXPECT_EQ(indicesOf(c, randomSubset(c, 10, 1)).size(), 10u);
+}
+
+TEST(PointSampling, EmptyInputThrows) {
+  EXPECT_THROW(farthestPointSample({}, 10, 1), InputError);
+  EXPECT_THROW(randomSubset({}, 10, 1), InputError);
+  EXPECT_THROW(farthestPointSample(randomCloud(5, 1), 0, 1), InputError);
+}
+
+TEST(NpyIo, RoundTripAndHeaderAlignment) {
+  const std::string dir = test::tempDir("npy");
+  for (const std::vector<std::size_t>& shape :
+       std::vector<std::vector<std::size_t>>{{3, 5, 3}, {7}, {2, 2048, 3}, {1, 1}, {0, 3}}) {
+    std::size_t count = 1;
+    for (auto d : shape) count *= d;
+    std::vector<float> data(count);
+    for (std::size_t i = 0; i < count; ++i) data[i] = 0.25f * static_cast<float>(i) - 3.f + 1e-3f * std::sin(i);
+    const std::string path = dir + "/a.npy";
+    writeNpyFloat32(path, data, shape);
+
+    std::ifstream f(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_GE(bytes.size(), 10u);
+    EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
+    EXPECT_EQ(bytes[6], 1);
+    EXPECT_EQ(bytes[7], 0);
+    const std::size_t hl = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+    EXPECT_EQ((10 + hl) % 64, 0u);
+    EXPECT_EQ(bytes[10 + hl - 1], '\n');
+    EXPECT_NE(bytes.find("'descr': '<f4'"), std::string::npos);
+    EXPECT_NE(bytes.find("'fortran_order': False"), std::string::npos);
+    EXPECT_EQ(bytes.size(), 10 + hl + 4 * count);
+
+    std::vector<std::size_t> read_shape;
+    const std::vector<float> back = readNpyFloat32(path, &read_shape);
+    EXPECT_EQ(read_shape, shape);
+    EXPECT_EQ(back, data);
+  }
+}
+
+TEST(NpyIo, ErrorsNameTheFile) {
+  const std::string dir = test::tempDir("npy_err");
+  try {
+    writeNpyFloat32(dir + "/bad.npy", {1.f, 2.f}, {3});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), dir + "/bad.npy");
+  }
+  try {
+    readNpyFloat32(dir + "/missing.npy", nullptr);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), dir + "/missing.npy");
+  }
+  EXPECT_THROW(readNpyFloat32(test::writeFile(dir, "text.npy", "hello"), nullptr), InputError);
+  // float64 array (as numpy.save writes by default) is rejected, not misread.
+  std::string hdr = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }";
+  hdr.append(128 - 10 - hdr.size() - 1, ' ');
+  hdr += '\n';
+  std::string f8 = std::string("\x93NUMPY\x01\x00", 8) + static_cast<char>(hdr.size()) + '\0' + hdr + std::string(8, '\0');
+  EXPECT_THROW(readNpyFloat32(test::writeFile(dir, "f8.npy", f8), nullptr), InputError);
+  // Truncated data.
+  writeNpyFloat32(dir + "/ok.npy", std::vector<float>(100, 1.f), {100});
+  std::filesystem::resize_file(dir + "/ok.npy", 64 + 40);
+  EXPECT_THROW(readNpyFloat32(dir + "/ok.npy", nullptr), InputError);
+}

@@ -1,0 +1,212 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/planning/candidate_views.h"
+#include "mapnbv/planning/communication_graph.h"
+#include "mapnbv/planning/novelty.h"
+
+using namespace mapnbv;
+
+TEST(CandidateViews, ThreeRingsOfTwelveFacingTheCentre) {
+  // Predicted cloud: points on a vertical segment x = y = 0, z in [0, 4] plus one at radius 2.
+  PointCloud pred;
+  for (int i = 0; i <= 40; ++i) pred.emplace_back(0.f, 0.f, 0.1f * i);
+  const auto views = generateCandidateViews(pred, CandidateViewConfig{});
+  ASSERT_EQ(views.size(), 36u);
+  const Eigen::Vector3d centre(0, 0, 2.0);
+  const double d_max = 2.0, z_range = 4.0;
+  int per_ring[3] = {0, 0, 0};
+  for (const auto& v : views) {
+    const double r = (v.position - centre).head<2>().norm();
+    const double dz = v.position.z() - centre.z();
+    if (std::abs(dz) < 1e-6) {
+      EXPECT_NEAR(r, 1.5 * d_max, 1e-6);
+      ++per_ring[0];
+    } else {
+      EXPECT_NEAR(std::abs(dz), 0.25 * z_range, 1e-6);
+      EXPECT_NEAR(r, 1.2 * d_max, 1e-6);
+      ++per_ring[dz > 0 ? 1 : 2];
+    }
+    EXPECT_NEAR(wrapAngle(v.yaw - yawFacing(v.position, centre)), 0.0, 1e-9);
+    EXPECT_EQ(v.pitch, 0.0);
+  }
+  EXPECT_EQ(per_ring[0], 12);
+  EXPECT_EQ(per_ring[1], 12);
+  EXPECT_EQ(per_ring[2], 12);
+  // 30 degree steps between neighbours on a ring.
+  const double a0 = std::atan2(views[0].position.y(), views[0].position.x());
+  const double a1 = std::atan2(views[1].position.y(), views[1].position.x());
+  EXPECT_NEAR(wrapAngle(a1 - a0), M_PI / 6, 1e-9);
+  EXPECT_THROW(generateCandidateViews({}, CandidateViewConfig{}), InputError);
+}
+
+TEST(CommunicationGraph, ComponentsAreMultiHopAndOrderedById) {
+  // 0 - 1 - 2 chain (each 8 m apart, range 10), 3 far away, 4 near 3.
+  const std::vector<Eigen::Vector3d> p = {{0, 0, 0}, {8, 0, 0}, {16, 0, 0}, {100, 0, 0}, {105, 0, 0}};
+  const auto g = communicationSubgraphs(p, 10.0);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0], (std::vector<int>{0, 1, 2}));  // 0 and 2 are 16 m apart: linked through 1
+  EXPECT_EQ(g[1], (std::vector<int>{3, 4}));
+  EXPECT_EQ(lowerIdNeighbours(g, 2), (std::vector<int>{0, 1}));
+  EXPECT_TRUE(lowerIdNeighbours(g, 3).empty());  // lowest in its subgraph decides first
+  EXPECT_EQ(communicationSubgraphs(p, 1.0).size(), 5u);  // all alone: individual greedy
+  EXPECT_EQ(communicationSubgraphs(p, 0.0).size(), 1u);  // unlimited range
+}
+
+TEST(StoppingRule, NoveltyAboveTauStops) {
+  StoppingRule rule;
+  EXPECT_FALSE(rule.shouldStop(900, 1000, 1));  // 0.90: still 10% new
+  EXPECT_TRUE(rule.shouldStop(960, 1000, 1));   // 0.96 > 0.95
+  EXPECT_FALSE(rule.shouldStop(0, 0, 1));       // nothing seen yet
+  EXPECT_TRUE(rule.shouldStop(0, 1000, rule.max_iterations));
+}
+
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/planning/path_planner.h"
+#include "mapnbv/planning/visibility.h"
+
+namespace {
+PointCloud fibonacciSphere(int n, float r, const Eigen::Vector3f& c = Eigen::Vector3f::Zero()) {
+  PointCloud pts;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, rr = std::sqrt(1.0 - z * z);
+    pts.emplace_back(c + r * Eigen::Vector3f(rr * std::cos(golden * i), rr * std::sin(golden * i), z));
+  }
+  return pts;
+}
+Transform cameraAt(const Eigen::Vector3d& p, const Eigen::Vector3d& target) {
+  Transform t = poseFromXYZYaw(p, yawFacing(p, target));
+  t.linear() = t.linear() * opticalToBodyRotation();
+  return t;
+}
+}  // namespace
+
+TEST(Visibility, HprOnASphereSeesTheExpectedCap) {
+  // From distance D the visible cap of a sphere of radius r has area fraction (1 - r/D) / 2.
+  const PointCloud sphere = fibonacciSphere(4000, 1.0f);
+  std::vector<int> all(sphere.size());
+  std::iota(all.begin(), all.end(), 0);
+  for (double D : {1.2, 1.5, 2.0, 4.0, 10.0}) {
+    const auto vis = hiddenPointRemoval(sphere, all, Eigen::Vector3d(D, 0, 0), VisibilityConfig{}.hpr_radius_exponent);
+    const double expected = 0.5 * (1.0 - 1.0 / D);
+    EXPECT_NEAR(static_cast<double>(vis.size()) / sphere.size(), expected, 0.03) << "D = " << D;
+    int beyond_horizon = 0;
+    for (int i : vis) beyond_horizon += sphere[i].x() < 1.0 / D - 0.1;
+    EXPECT_LT(beyond_horizon, 0.02 * sphere.size()) << "D = " << D;
+  }
+}
+
+TEST(Visibility, HprAndZBufferAgreeOnAnOccludedSphere) {
+  // Two spheres in a row: the far one is mostly hidden behind the near one.
+  PointCloud pts = fibonacciSphere(3000, 1.0f, {3, 0, 0});
+  const PointCloud far = fibonacciSphere(3000, 1.0f, {6, 0, 0});
+  pts.insert(pts.end(), far.begin(), far.end());
+  const CameraModel cam = CameraModel::fromHorizontalFov(320, 240, M_PI / 2, 0.1, 50);
+  const Transform T = cameraAt({0, 0, 0}, {1, 0, 0});
+  VisibilityConfig hc, zc;
+  zc.type = "zbuffer";
+  zc.zbuffer_scale = 0.5;
+  zc.point_spacing = 0.08;
+  const auto h = VisibilityEstimator::create(hc)->visible(pts, cam, T);
+  const auto z = VisibilityEstimator::create(zc)->visible(pts, cam, T);
+  auto far_count = [](const std::vector<int>& v) { return std::count_if(v.begin(), v.end(), [](int i) { return i >= 3000; }); };
+  EXPECT_LT(far_count(h), 150);  // only a thin rim of the far sphere shows
+  EXPECT_LT(far_count(z), 150);
+  std::vector<int> inter;
+  std::set_intersection(h.begin(), h.end(), z.begin(), z.end(), std::back_inserter(inter));
+  const double agreement = 2.0 * inter.size() / (h.size() + z.size());
+  EXPECT_GT(agreement, 0.8) << "hpr " << h.size() << " zbuffer " << z.size() << " both " << inter.size();
+  VisibilityConfig bad;
+  bad.type = "raytrace";
+  EXPECT_THROW(VisibilityEstimator::create(bad), InputError);
+}
+
+namespace {
+NbvPlannerConfig smallPlannerConfig() {
+  NbvPlannerConfig c;
+  c.camera.width = 160;
+  c.camera.height = 120;
+  c.voxel_size = 0.1;
+  c.visibility.point_spacing = 0.1;
+  c.distance = "euclidean";
+  return c;
+}
+}  // namespace
+
+TEST(InformationGain, ObservedAndClaimedVoxelsDoNotCount) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
+  NbvPlanner planner(smallPlannerConfig());
+  const std::vector<CandidateView> views = generateCandidateViews(predicted, CandidateViewConfig{});
+  const auto fresh = planner.evaluateGains(views, {}, predicted, {});
+  ASSERT_EQ(fresh.size(), 36u);
+  for (const auto& e : fresh) EXPECT_GT(e.gain, 100u);
+  // Observe what view 0 sees: its gain drops to ~0, the opposite view keeps its gain.
+  PointCloud observed;
+  VoxelCloud keys(0.1);
+  for (const auto& k : fresh[0].new_voxels) observed.push_back(keys.centreOf(k));
+  const auto after = planner.evaluateGains(views, observed, predicted, {});
+  EXPECT_LT(after[0].gain, fresh[0].gain / 10);
+  EXPECT_GT(after[6].gain, fresh[6].gain * 8 / 10);  // 180 deg away
+  // A lower-ID neighbour claimed view 6's voxels: they no longer count for us.
+  Claim c;
+  c.robot_id = 0;
+  c.voxels = fresh[6].new_voxels;
+  const auto claimed = planner.evaluateGains(views, {}, predicted, {c});
+  EXPECT_EQ(claimed[6].gain, 0u);
+  EXPECT_GT(claimed[0].gain, fresh[0].gain * 8 / 10);
+}
+
+TEST(NbvSelection, ClosestViewAboveLambdaOfMaxGain) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
+  NbvPlanner planner(smallPlannerConfig());
+  const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
+  // Stand next to view 3: on a symmetric sphere all gains are similar, so the nearest wins.
+  const Transform here = views[3].pose();
+  const NbvDecision d = planner.decide(here, {}, predicted, nullptr, {});
+  ASSERT_EQ(d.status, NbvDecision::Status::kChosen);
+  EXPECT_LT(d.chosen().distance, 1e-6 + (views[3].position - here.translation()).norm() + 1e-9);
+  EXPECT_GE(d.chosen().gain, 0.9 * d.max_gain);
+  // Everything observed: nothing to gain, hold.
+  const NbvDecision none = planner.decide(here, predicted, predicted, nullptr, {});
+  EXPECT_EQ(none.status, NbvDecision::Status::kNoGain);
+  EXPECT_THROW(planner.decide(here, {}, {}, nullptr, {}), InputError);
+}
+
+TEST(PathPlanner, AroundAWallIsLongerThanTheStraightLine) {
+  // A wall x in [-0.2, 0.2], y in [-3, 3], z in [0, 4] between start and goal.
+  SceneOccupancy occ(0.2);
+  PointCloud wall;
+  for (double y = -3; y <= 3; y += 0.1)
+    for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
+  // Scan the wall from both sides so the air around it is known free.
+  for (double y = -8; y <= 8; y += 2)
+    for (double z = 0.5; z <= 7; z += 1.5) {
+      occ.insertScan(Eigen::Vector3d(-5, y, z), wall);
+      occ.insertScan(Eigen::Vector3d(5, y, z), wall);
+    }
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.3;
+  cfg.unknown_margin = 0.0;
+  cfg.bounds_margin = 6.0;
+  Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -3, 0), Eigen::Vector3d(0.2, 3, 4));
+  PathPlanner planner(occ, box, cfg);
+  const Eigen::Vector3d a(-3, 0, 2), b(3, 0, 2);
+  EXPECT_FALSE(planner.segmentFree(a, b));
+  const auto path = planner.plan(a, b);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_GT(path->length, (b - a).norm() + 1.0);
+  for (size_t i = 1; i < path->waypoints.size(); ++i)
+    EXPECT_TRUE(planner.segmentFree(path->waypoints[i - 1], path->waypoints[i]));
+  // A goal inside the wall is infeasible.
+  EXPECT_FALSE(planner.plan(a, Eigen::Vector3d(0, 0, 2)).has_value());
+  // Free straight line: the path is the segment.
+  const auto straight = planner.plan(Eigen::Vector3d(-3, 0, 2), Eigen::Vector3d(-3, 2, 2));
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_NEAR(straight->length, 2.0, 1e-9);
+}

@@ -1,0 +1,7 @@
+# Periodic presence message: the robots whose beacons arrive (through the relay, or real radios)
+# are this robot's communication subgraph.
+std_msgs/Header header
+uint32 robot_id
+uint32 round                 # planning round the robot is in
+bool active                  # false once it has stopped (novelty reached)
+geometry_msgs/Pose pose

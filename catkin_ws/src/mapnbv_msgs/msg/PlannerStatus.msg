@@ -1,0 +1,16 @@
+# One planning round of one robot, for monitoring and evaluation.
+std_msgs/Header header
+uint32 robot_id
+uint32 round
+string status                # chosen | no_gain | no_feasible_candidate | stopped
+uint32[] subgraph            # robot ids in this robot's communication subgraph this round
+uint32[] claims_used         # lower-ID robots whose claims were used
+uint32[] claims_missed       # lower-ID robots whose claim did not arrive in time
+uint32 points_seen           # |S_t| of the fused object cloud
+float64 novelty              # |S_{t-1}| / |S_t|
+uint32 gain
+uint32 max_gain
+float64 path_length          # metres to the chosen view
+float64 planning_ms          # wall milliseconds of the decision
+uint32 candidates
+uint32 paths_planned
