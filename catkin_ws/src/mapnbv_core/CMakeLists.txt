@@ -47,6 +47,7 @@ set(CORE_SOURCES
   src/completion/normalization.cc
   src/completion/point_sampling.cc
   src/completion/npy_io.cc
+  src/completion/predictor.cc
 )
 
 if(catkin_FOUND)

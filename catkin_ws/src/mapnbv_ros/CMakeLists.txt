@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros sensor_msgs geometry_msgs
-  nav_msgs std_msgs rosgraph_msgs mapnbv_msgs mapnbv_core)
+  nav_msgs std_msgs rosgraph_msgs topic_tools mapnbv_msgs mapnbv_core)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
@@ -22,22 +22,26 @@ add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(mapnbv_ros_nodelets src/simulator_nodelet.cc src/depth_segmentation_nodelet.cc src/fusion_nodelet.cc)
+add_library(mapnbv_ros_nodelets src/simulator_nodelet.cc src/depth_segmentation_nodelet.cc src/fusion_nodelet.cc
+  src/prediction_nodelet.cc src/planner_nodelet.cc)
 target_link_libraries(mapnbv_ros_nodelets mapnbv_ros ${catkin_LIBRARIES})
 add_dependencies(mapnbv_ros_nodelets ${catkin_EXPORTED_TARGETS})
 
 add_executable(simulator_node src/simulator_node.cc)
 target_link_libraries(simulator_node mapnbv_ros ${catkin_LIBRARIES})
 
-add_executable(ring_mission src/ring_mission_node.cc)
-target_link_libraries(ring_mission mapnbv_ros ${catkin_LIBRARIES})
+add_executable(mission_monitor src/mission_monitor_node.cc)
+target_link_libraries(mission_monitor mapnbv_ros ${catkin_LIBRARIES})
+
+add_executable(communication_relay src/communication_relay_node.cc)
+target_link_libraries(communication_relay mapnbv_ros ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()
 
-install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node ring_mission
+install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node mission_monitor communication_relay
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

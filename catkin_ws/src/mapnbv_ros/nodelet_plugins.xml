@@ -8,4 +8,10 @@
   <class name="mapnbv_ros/Fusion" type="mapnbv_ros::FusionNodelet" base_class_type="nodelet::Nodelet">
     <description>Fuses own and neighbours' observations into a voxel cloud and an OctoMap.</description>
   </class>
+  <class name="mapnbv_ros/Prediction" type="mapnbv_ros::PredictionNodelet" base_class_type="nodelet::Nodelet">
+    <description>Predicts the complete object from the fused cloud (type: none | network | ...).</description>
+  </class>
+  <class name="mapnbv_ros/Planner" type="mapnbv_ros::PlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>MAP-NBV planner of one robot: claims, sequential greedy by robot ID, RRT-Connect effort, novelty stop.</description>
+  </class>
 </library>

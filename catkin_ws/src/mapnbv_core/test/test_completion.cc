@@ -201,3 +201,37 @@ TEST(NpyIo, ErrorsNameTheFile) {
   std::filesystem::resize_file(dir + "/ok.npy", 64 + 40);
   EXPECT_THROW(readNpyFloat32(dir + "/ok.npy", nullptr), InputError);
 }
+
+#include "mapnbv/completion/predictor.h"
+
+TEST(Predictor, RegistryAndIdentity) {
+  PredictorConfig c;
+  const auto none = Predictor::create(c);
+  const PointCloud obs{{1, 2, 3}, {4, 5, 6}};
+  EXPECT_EQ(none->predict(obs).size(), 2u);
+  EXPECT_THROW(none->predict({}), InputError);
+  c.type = "oracle_of_delphi";
+  EXPECT_THROW(Predictor::create(c), InputError);
+}
+
+TEST(Predictor, PrincipalSymmetryPredictsTheFarSideOfABox) {
+  // An oblique view from (+x, -y) of a 4 x 1 x 1 box centred at the origin sees its -y long face
+  // and its +x end; the prediction must put points on the unseen +y face and -x end.
+  PointCloud obs;
+  for (float x = -2; x <= 2.001f; x += 0.1f)
+    for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(x, -0.5f, z);
+  for (float y = -0.5f; y <= 0.501f; y += 0.1f)
+    for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(2.f, y, z);
+  PredictorConfig c;
+  c.type = "principal_symmetry";
+  const PointCloud pred = Predictor::create(c)->predict(obs);
+  EXPECT_EQ(pred.size(), 4 * obs.size());
+  int far_face = 0, far_end = 0;
+  for (const auto& p : pred) {
+    far_face += std::abs(p.y() - 0.5f) < 0.02f && std::abs(p.x()) < 1.9f;
+    far_end += std::abs(p.x() + 2.0f) < 0.02f && std::abs(p.y()) < 0.45f;
+  }
+  EXPECT_GT(far_face, 300);
+  EXPECT_GT(far_end, 50);
+  for (const auto& p : pred) EXPECT_LE(p.head<2>().cwiseAbs().maxCoeff(), 2.0f + 1e-3f);  // within the footprint
+}

@@ -210,3 +210,15 @@ TEST(PathPlanner, AroundAWallIsLongerThanTheStraightLine) {
   ASSERT_TRUE(straight.has_value());
   EXPECT_NEAR(straight->length, 2.0, 1e-9);
 }
+
+#include "mapnbv/planning/claim_encoding.h"
+
+TEST(ClaimEncoding, PackedKeysRoundTrip) {
+  for (const VoxelKey& k : {VoxelKey(0, 0, 0), VoxelKey(-1, 2, -3), VoxelKey(1048575, -1048576, 77),
+                            VoxelKey(-1048576, 1048575, -1048576)}) {
+    ASSERT_TRUE(packableKey(k));
+    EXPECT_EQ(unpackVoxelKey(packVoxelKey(k)), k);
+  }
+  EXPECT_FALSE(packableKey(VoxelKey(1048576, 0, 0)));
+  EXPECT_NE(packVoxelKey(VoxelKey(1, 0, 0)), packVoxelKey(VoxelKey(0, 1, 0)));
+}

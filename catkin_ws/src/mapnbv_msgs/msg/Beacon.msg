@@ -3,5 +3,6 @@
 std_msgs/Header header
 uint32 robot_id
 uint32 round                 # planning round the robot is in
+uint32 captures              # captures taken so far (neighbours wait for their observations)
 bool active                  # false once it has stopped (novelty reached)
 geometry_msgs/Pose pose

@@ -1,4 +1,5 @@
-<!-- A simulated team: the simulator (all robots) plus per-robot perception, on simulated time. -->
+<!-- A simulated team on simulated time: the simulator (all robots), the communication relay,
+     and per robot perception, prediction and (planner:=true) the MAP-NBV planner. -->
 <launch>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="scene" default="$(arg config_dir)/default_scene.yaml"/>
@@ -6,6 +7,10 @@
   <arg name="motion_mode" default="fly"/>
   <arg name="seed" default="1"/>
   <arg name="object_size" default="20.0"/>
+  <arg name="planner" default="true"/>
+  <arg name="comm_range" default="0.0"/>
+  <arg name="comm_loss" default="0.0"/>
+  <arg name="comm_latency" default="0.0"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
     <param name="config_file" value="$(arg scene)"/>
@@ -13,9 +18,19 @@
     <param name="motion_mode" value="$(arg motion_mode)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <include file="$(dirname)/team_perception.launch">
+  <node pkg="mapnbv_ros" type="communication_relay" name="relay" output="screen" required="true">
+    <rosparam command="load" file="$(arg config_dir)/relay.yaml"/>
+    <param name="num_robots" value="$(arg num_robots)"/>
+    <param name="range" value="$(arg comm_range)"/>
+    <param name="loss" value="$(arg comm_loss)"/>
+    <param name="latency" value="$(arg comm_latency)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+  <include file="$(dirname)/team.launch">
     <arg name="num_robots" value="$(arg num_robots)"/>
     <arg name="object_size" value="$(arg object_size)"/>
+    <arg name="motion_mode" value="$(arg motion_mode)"/>
+    <arg name="planner" value="$(arg planner)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
 </launch>

@@ -1,18 +1,24 @@
-<!-- Perception for robots id .. num_robots-1 (recursive include: roslaunch has no loops). -->
+<!-- Robots id .. num_robots-1 (recursive include: roslaunch has no loops). -->
 <launch>
   <arg name="num_robots"/>
   <arg name="id" default="0"/>
   <arg name="object_size" default="20.0"/>
+  <arg name="motion_mode" default="fly"/>
+  <arg name="planner" default="true"/>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
-  <include file="$(dirname)/robot_perception.launch">
+  <include file="$(dirname)/robot.launch">
     <arg name="id" value="$(arg id)"/>
     <arg name="object_size" value="$(arg object_size)"/>
+    <arg name="motion_mode" value="$(arg motion_mode)"/>
+    <arg name="planner" value="$(arg planner)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
-  <include file="$(dirname)/team_perception.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
+  <include file="$(dirname)/team.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
     <arg name="num_robots" value="$(arg num_robots)"/>
     <arg name="id" value="$(eval arg('id') + 1)"/>
     <arg name="object_size" value="$(arg object_size)"/>
+    <arg name="motion_mode" value="$(arg motion_mode)"/>
+    <arg name="planner" value="$(arg planner)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
 </launch>

@@ -1,0 +1,33 @@
+<!-- One robot: a nodelet manager robot_<id>/manager with depth segmentation, fusion, prediction
+     and (optionally) the MAP-NBV planner. Robot-to-robot traffic goes through outbox/<channel>
+     and inbox/<channel> (the relay in simulation; remap them onto real radio topics). -->
+<launch>
+  <arg name="id"/>
+  <arg name="object_size" default="20.0"/>
+  <arg name="motion_mode" default="fly"/>
+  <arg name="planner" default="true"/>
+  <arg name="config_dir" default="$(dirname)/../../../../config"/>
+  <group ns="robot_$(arg id)">
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="depth_segmentation" args="load mapnbv_ros/DepthSegmentation manager" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/segmentation.yaml"/>
+      <param name="robot_id" value="$(arg id)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="fusion" args="load mapnbv_ros/Fusion manager" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/fusion.yaml"/>
+      <param name="robot_id" value="$(arg id)"/>
+      <param name="object_size" value="$(arg object_size)"/>
+      <remap from="observation_out" to="outbox/observations"/>
+      <remap from="neighbour_observations" to="inbox/observations"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="prediction" args="load mapnbv_ros/Prediction manager" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/prediction.yaml"/>
+    </node>
+    <node if="$(arg planner)" pkg="nodelet" type="nodelet" name="planner" args="load mapnbv_ros/Planner manager" output="screen">
+      <rosparam command="load" file="$(arg config_dir)/planner.yaml"/>
+      <param name="robot_id" value="$(arg id)"/>
+      <param name="motion_mode" value="$(arg motion_mode)"/>
+      <param name="object_size" value="$(arg object_size)"/>
+    </node>
+  </group>
+</launch>

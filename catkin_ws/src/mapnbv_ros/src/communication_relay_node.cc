@@ -1,0 +1,180 @@
+// Communication relay (simulation): delivers robot-to-robot messages only inside communication
+// subgraphs (connected components of the range graph, multi-hop), with optional loss and
+// latency, and counts bytes per message type. Each robot publishes on /<robot>/outbox/<channel>
+// and receives on /<robot>/inbox/<channel>; with real radios the same nodes run with the inbox
+// and outbox remapped onto the radio's topics, no code change.
+#include <mapnbv_msgs/RobotState.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <topic_tools/shape_shifter.h>
+
+#include <map>
+#include <mutex>
+#include <random>
+#include <sstream>
+
+#include "mapnbv/planning/communication_graph.h"
+#include "mapnbv_ros/ros_params.h"
+
+namespace {
+
+using topic_tools::ShapeShifter;
+
+struct ChannelStats {
+  std::uint64_t messages_sent = 0, bytes_sent = 0;          // accepted from a robot's outbox
+  std::uint64_t messages_delivered = 0, bytes_delivered = 0;  // copies delivered to inboxes
+  std::uint64_t messages_dropped = 0;                        // lost (loss model)
+  std::uint64_t messages_out_of_range = 0;                   // copies not delivered: other subgraph
+};
+
+class CommunicationRelay {
+ public:
+  CommunicationRelay(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
+    mapnbv::ConfigReader p = mapnbv_ros::paramReader(pnh);
+    p.require("num_robots", &num_robots_);
+    p.get("range", &range_);
+    p.get("loss", &loss_);
+    p.get("latency", &latency_);
+    int seed = 1;
+    p.get("seed", &seed);
+    p.get("robot_prefix", &prefix_);
+    std::vector<std::string> channels = {"observations", "claims", "beacons"};
+    p.get("channels", &channels);
+    p.get("stats_period", &stats_period_);
+    p.rejectUnknownKeys();
+    p.checkRange("num_robots", num_robots_, 1, 1000);
+    p.checkRange("loss", loss_, 0.0, 1.0);
+    p.checkNonNegative("latency", latency_);
+    p.checkPositive("stats_period", stats_period_);
+    rng_.seed(static_cast<std::uint64_t>(seed));
+    positions_.assign(num_robots_, Eigen::Vector3d::Zero());
+    known_.assign(num_robots_, false);
+    for (int i = 0; i < num_robots_; ++i) {
+      const std::string ns = "/" + prefix_ + std::to_string(i);
+      subs_.push_back(nh_.subscribe<mapnbv_msgs::RobotState>(ns + "/state", 10, [this, i](const mapnbv_msgs::RobotState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex_);
+        positions_[i] = Eigen::Vector3d(m->pose.position.x, m->pose.position.y, m->pose.position.z);
+        known_[i] = positions_[i].allFinite();
+      }));
+      for (const auto& c : channels) {
+        subs_.push_back(nh_.subscribe<ShapeShifter>(ns + "/outbox/" + c, 50, [this, i, c](const ShapeShifter::ConstPtr& m) {
+          onMessage(i, c, m);
+        }));
+      }
+    }
+    stats_pub_ = nh_.advertise<std_msgs::String>("/relay/stats", 1, true);
+    timer_ = nh_.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { deliverDue(); });
+    stats_timer_ = nh_.createWallTimer(ros::WallDuration(stats_period_), [this](const ros::WallTimerEvent&) { publishStats(); });
+    ROS_INFO("relay: %d robots, range %s, loss %.2f, latency %.3f s", num_robots_,
+             range_ > 0 ? (std::to_string(range_) + " m").c_str() : "unlimited", loss_, latency_);
+  }
+
+  ~CommunicationRelay() { publishStats(); }
+
+ private:
+  struct Pending {
+    int to;
+    std::string channel;
+    ShapeShifter::ConstPtr msg;
+  };
+
+  void onMessage(int from, const std::string& channel, const ShapeShifter::ConstPtr& msg) {
+    std::lock_guard<std::mutex> l(mutex_);
+    ChannelStats& s = stats_[channel];
+    ++s.messages_sent;
+    s.bytes_sent += msg->size();
+    // Robots without a known position yet are reachable only by themselves.
+    std::vector<Eigen::Vector3d> pos = positions_;
+    for (int k = 0; k < num_robots_; ++k)
+      if (!known_[k]) pos[k] = Eigen::Vector3d::Constant(1e9 * (k + 1));
+    const auto groups = mapnbv::communicationSubgraphs(pos, range_);
+    for (const auto& g : groups) {
+      if (std::find(g.begin(), g.end(), from) == g.end()) {
+        continue;
+      }
+      for (int to : g) {
+        if (to == from) continue;
+        if (loss_ > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss_) {
+          ++s.messages_dropped;
+          continue;
+        }
+        if (latency_ > 0.0) {
+          queue_.emplace(ros::WallTime::now() + ros::WallDuration(latency_), Pending{to, channel, msg});
+        } else {
+          deliver(Pending{to, channel, msg});
+        }
+      }
+      s.messages_out_of_range += num_robots_ - static_cast<int>(g.size());
+    }
+  }
+
+  void deliver(const Pending& p) {
+    const std::string topic = "/" + prefix_ + std::to_string(p.to) + "/inbox/" + p.channel;
+    auto it = pubs_.find(topic);
+    if (it == pubs_.end()) {
+      // Latched: a robot that subscribes late still gets the last message of each channel.
+      it = pubs_.emplace(topic, p.msg->advertise(nh_, topic, 50, true)).first;
+      ros::WallDuration(0.05).sleep();  // let the first subscriber connect before the first message
+    }
+    it->second.publish(*p.msg);
+    ChannelStats& s = stats_[p.channel];
+    ++s.messages_delivered;
+    s.bytes_delivered += p.msg->size();
+  }
+
+  void deliverDue() {
+    std::lock_guard<std::mutex> l(mutex_);
+    const ros::WallTime now = ros::WallTime::now();
+    while (!queue_.empty() && queue_.begin()->first <= now) {
+      deliver(queue_.begin()->second);
+      queue_.erase(queue_.begin());
+    }
+  }
+
+  void publishStats() {
+    std::lock_guard<std::mutex> l(mutex_);
+    std::ostringstream y;
+    for (const auto& kv : stats_) {
+      const ChannelStats& s = kv.second;
+      y << kv.first << ": {messages_sent: " << s.messages_sent << ", bytes_sent: " << s.bytes_sent
+        << ", messages_delivered: " << s.messages_delivered << ", bytes_delivered: " << s.bytes_delivered
+        << ", messages_dropped: " << s.messages_dropped << ", copies_out_of_range: " << s.messages_out_of_range << "}\n";
+    }
+    std_msgs::String m;
+    m.data = y.str();
+    stats_pub_.publish(m);
+  }
+
+  ros::NodeHandle nh_;
+  int num_robots_ = 2;
+  double range_ = 0.0, loss_ = 0.0, latency_ = 0.0, stats_period_ = 1.0;
+  std::string prefix_ = "robot_";
+  std::mt19937_64 rng_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<bool> known_;
+  std::vector<ros::Subscriber> subs_;
+  std::map<std::string, ros::Publisher> pubs_;
+  std::map<std::string, ChannelStats> stats_;
+  std::multimap<ros::WallTime, Pending> queue_;
+  ros::Publisher stats_pub_;
+  ros::WallTimer timer_, stats_timer_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "communication_relay");
+  ros::NodeHandle nh, pnh("~");
+  std::unique_ptr<CommunicationRelay> relay;
+  try {
+    relay = std::make_unique<CommunicationRelay>(nh, pnh);
+  } catch (const mapnbv::InputError& e) {
+    ROS_FATAL("relay: %s", e.what());
+    return 1;
+  }
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}

@@ -1,0 +1,213 @@
+// Mission monitor (evaluation only; it reads the simulator's ground truth, which planners never
+// do): after every planning round of every robot it scores the team's reconstruction (union of
+// the robots' fused clouds) and writes a row to metrics.csv; when every planner has stopped it
+// writes the final reconstruction, each robot's cloud and summary.md, and exits.
+#include <mapnbv_msgs/PlannerStatus.h>
+#include <mapnbv_msgs/RobotState.h>
+#include <mapnbv_msgs/TargetInfo.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/String.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "mapnbv/mapping/point_cloud_io.h"
+#include "mapnbv/mapping/voxel_cloud.h"
+#include "mapnbv/metrics/reconstruction_metrics.h"
+#include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/ros_params.h"
+
+namespace {
+
+struct RobotRecord {
+  mapnbv_msgs::RobotState state;
+  mapnbv::PointCloud fused;
+  std::string last_status;
+  std::vector<std::string> views;  // chosen views per round, for the report
+};
+
+class MissionMonitor {
+ public:
+  MissionMonitor(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
+    mapnbv::ConfigReader p = mapnbv_ros::paramReader(pnh);
+    p.require("num_robots", &num_robots_);
+    p.require("results_dir", &results_dir_);
+    p.get("voxel_size_ratio", &voxel_ratio_);
+    p.get("coverage_threshold_ratio", &coverage_ratio_);
+    p.get("mission_timeout", &mission_timeout_);
+    p.get("robot_prefix", &prefix_);
+    p.get("title", &title_);
+    p.rejectUnknownKeys();
+    p.checkRange("num_robots", num_robots_, 1, 1000);
+    p.checkPositive("voxel_size_ratio", voxel_ratio_);
+    p.checkPositive("coverage_threshold_ratio", coverage_ratio_);
+    p.checkPositive("mission_timeout", mission_timeout_);
+    robots_.resize(num_robots_);
+    std::filesystem::create_directories(results_dir_);
+    csv_.open(results_dir_ + "/metrics.csv");
+    csv_ << "robot_id,round,status,sim_time,wall_time,robot_points_seen,team_points_seen,cd_l2,cd_mean,"
+            "cd_l2_normalized,coverage,distance_flown,team_distance_flown,planning_ms,path_length,gain,max_gain,"
+            "subgraph_size,claims_missed,novelty,relay_bytes_sent\n";
+    subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
+    }));
+    subs_.push_back(nh_.subscribe<mapnbv_msgs::TargetInfo>("/simulator/target_info", 1, [this](const mapnbv_msgs::TargetInfo::ConstPtr& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      target_ = *m;
+    }));
+    subs_.push_back(nh_.subscribe<std_msgs::String>("/relay/stats", 1, [this](const std_msgs::String::ConstPtr& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      relay_stats_ = m->data;
+    }));
+    for (int i = 0; i < num_robots_; ++i) {
+      const std::string ns = "/" + prefix_ + std::to_string(i) + "/";
+      subs_.push_back(nh_.subscribe<mapnbv_msgs::RobotState>(ns + "state", 10, [this, i](const mapnbv_msgs::RobotState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex_);
+        robots_[i].state = *m;
+      }));
+      subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>(ns + "fused_cloud", 2, [this, i](const sensor_msgs::PointCloud2::ConstPtr& m) {
+        auto c = mapnbv_ros::fromPointCloud2(*m, "fused_cloud");
+        std::lock_guard<std::mutex> l(mutex_);
+        robots_[i].fused = std::move(c);
+      }));
+      subs_.push_back(nh_.subscribe<mapnbv_msgs::PlannerStatus>(ns + "planner_status", 20, [this, i](const mapnbv_msgs::PlannerStatus::ConstPtr& m) {
+        onStatus(i, *m);
+      }));
+    }
+    start_ = ros::WallTime::now();
+  }
+
+  int run() {
+    while (ros::ok()) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        bool all = true;
+        for (const auto& r : robots_) all = all && r.last_status == "stopped";
+        if (all) {
+          writeFinal("completed");
+          return 0;
+        }
+        if ((ros::WallTime::now() - start_).toSec() > mission_timeout_) {
+          ROS_ERROR("mission monitor: mission did not finish within %.0f s; writing what was gathered", mission_timeout_);
+          writeFinal("timed out");
+          return 3;
+        }
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    return 4;
+  }
+
+ private:
+  std::uint64_t relayBytesSent() const {
+    std::uint64_t total = 0;
+    std::istringstream in(relay_stats_);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto p = line.find("bytes_sent: ");
+      if (p != std::string::npos) total += std::stoull(line.substr(p + 12));
+    }
+    return total;
+  }
+
+  void onStatus(int i, const mapnbv_msgs::PlannerStatus& s) {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (ground_truth_.empty() || target_.size <= 0) return;
+    robots_[i].last_status = s.status;
+    const double size = target_.size;
+    mapnbv::VoxelCloud team(voxel_ratio_ * size);
+    double team_distance = 0.0;
+    for (const auto& r : robots_) {
+      team.insert(r.fused);
+      team_distance += r.state.distance_flown;
+    }
+    team_cloud_ = team.points();
+    last_ = mapnbv::evaluateReconstruction(ground_truth_, team_cloud_, team.size(), size, coverage_ratio_ * size);
+    const auto& r = robots_[i];
+    csv_ << i << "," << s.round << "," << s.status << "," << std::setprecision(6) << r.state.header.stamp.toSec() << ","
+         << (ros::WallTime::now() - start_).toSec() << "," << s.points_seen << "," << last_.points_seen << ","
+         << std::setprecision(8) << last_.cd_l2 << "," << last_.cd_mean << "," << last_.cd_l2_normalized << ","
+         << last_.coverage << "," << r.state.distance_flown << "," << team_distance << "," << s.planning_ms << ","
+         << s.path_length << "," << s.gain << "," << s.max_gain << "," << s.subgraph.size() << ","
+         << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "\n";
+    csv_.flush();
+    rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
+    std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,
+                s.round, s.status.c_str(), last_.points_seen, last_.coverage, last_.cd_l2, team_distance, s.planning_ms);
+    std::fflush(stdout);
+  }
+
+  void writeFinal(const std::string& outcome) {
+    mapnbv::writePly(results_dir_ + "/reconstruction.ply", team_cloud_);
+    mapnbv::writePcd(results_dir_ + "/reconstruction.pcd", team_cloud_);
+    mapnbv::writePly(results_dir_ + "/ground_truth.ply", ground_truth_);
+    for (int i = 0; i < num_robots_; ++i)
+      mapnbv::writePly(results_dir_ + "/robot_" + std::to_string(i) + "_fused.ply", robots_[i].fused);
+    std::ostringstream s;
+    s << "# " << title_ << "\n\nMission " << outcome << ": target `" << target_.mesh << "` (size " << std::fixed
+      << std::setprecision(2) << target_.size << " m), " << num_robots_ << " robots, "
+      << std::setprecision(1) << (ros::WallTime::now() - start_).toSec() << " s wall time.\n\n"
+      << "| robot | round | status | team points seen | CD-l2 (m^2) | CD-l2 / size^2 | coverage | team distance (m) | planning (ms) |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& h : rows_)
+      s << "| " << h.robot << " | " << h.round << " | " << h.status << " | " << h.m.points_seen << " | "
+        << std::setprecision(5) << h.m.cd_l2 << " | " << std::scientific << std::setprecision(3) << h.m.cd_l2_normalized
+        << std::fixed << " | " << std::setprecision(3) << h.m.coverage << " | " << std::setprecision(1) << h.distance << " | "
+        << std::setprecision(0) << h.planning_ms << " |\n";
+    s << "\nFinal: " << last_.points_seen << " points seen, CD-l2 " << std::setprecision(5) << last_.cd_l2
+      << " m^2, mean distance " << last_.cd_mean << " m, coverage " << std::setprecision(3) << last_.coverage << " (within "
+      << last_.coverage_threshold << " m).\n\nRelay traffic:\n\n```\n" << relay_stats_ << "```\n\n"
+      << "Files: metrics.csv (one row per robot per round), reconstruction.ply/.pcd (team cloud), robot_<i>_fused.ply, "
+      << "ground_truth.ply.\n";
+    std::ofstream(results_dir_ + "/summary.md") << s.str();
+    std::cout << "\n" << s.str() << "\nResults in " << results_dir_ << std::endl;
+  }
+
+  struct Row {
+    int robot, round;
+    std::string status;
+    mapnbv::ReconstructionMetrics m;
+    double distance, planning_ms;
+  };
+
+  ros::NodeHandle nh_;
+  int num_robots_ = 2;
+  double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, mission_timeout_ = 600.0;
+  std::string results_dir_, prefix_ = "robot_", title_ = "MAP-NBV mission";
+  std::vector<RobotRecord> robots_;
+  std::vector<ros::Subscriber> subs_;
+  mapnbv::PointCloud ground_truth_, team_cloud_;
+  mapnbv_msgs::TargetInfo target_;
+  std::string relay_stats_;
+  std::mutex mutex_;
+  std::ofstream csv_;
+  mapnbv::ReconstructionMetrics last_;
+  std::vector<Row> rows_;
+  ros::WallTime start_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "mission_monitor");
+  ros::NodeHandle nh, pnh("~");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  int code = 0;
+  try {
+    MissionMonitor m(nh, pnh);
+    code = m.run();
+  } catch (const mapnbv::InputError& e) {
+    ROS_FATAL("mission monitor: %s", e.what());
+    code = 1;
+  }
+  ros::shutdown();
+  return code;
+}

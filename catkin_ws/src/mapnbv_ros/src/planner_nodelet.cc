@@ -1,0 +1,403 @@
+// MAP-NBV planner nodelet, one per robot (paper Algorithm 1, decentralized):
+//  each round t: wait until the own capture t and the subgraph's observations of round t are
+//  fused; stop when novelty |S_{t-1}|/|S_t| > tau; wait for the prediction of the fused cloud;
+//  wait for the claims of the lower-ID members of the communication subgraph (a claim that does
+//  not come within claim_timeout is skipped with a warning); decide (core NbvPlanner); broadcast
+//  the claim; send the goal; wait for arrival and capture.
+// The subgraph is the set of robots whose beacons arrive (the relay delivers only in range).
+//
+// Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
+// inbox/beacons. Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
+// outbox/beacons, planner_status.
+#include <geometry_msgs/PoseStamped.h>
+#include <mapnbv_msgs/Beacon.h>
+#include <mapnbv_msgs/Claim.h>
+#include <mapnbv_msgs/FusionStatus.h>
+#include <mapnbv_msgs/OctomapBinary.h>
+#include <mapnbv_msgs/PlannerStatus.h>
+#include <mapnbv_msgs/RobotState.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Empty.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/mapping/scene_occupancy.h"
+#include "mapnbv/planning/claim_encoding.h"
+#include "mapnbv/planning/communication_graph.h"
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/planning/novelty.h"
+#include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/ros_params.h"
+
+namespace mapnbv_ros {
+
+class PlannerNodelet : public nodelet::Nodelet {
+ public:
+  ~PlannerNodelet() override {
+    running_ = false;
+    cv_.notify_all();
+    if (worker_.joinable()) worker_.join();
+  }
+
+ private:
+  struct NeighbourInfo {
+    mapnbv_msgs::Beacon beacon;
+    ros::WallTime received;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    try {
+      mapnbv::ConfigReader p = paramReader(getPrivateNodeHandle());
+      p.require("robot_id", &robot_id_);
+      p.get("world_frame", &world_frame_);
+      p.get("motion_mode", &motion_mode_);
+      p.get("tau", &stopping_.tau);
+      p.get("max_iterations", &stopping_.max_iterations);
+      p.get("claim_timeout", &claim_timeout_);
+      p.get("neighbour_timeout", &neighbour_timeout_);
+      p.get("observation_timeout", &observation_timeout_);
+      p.get("prediction_timeout", &prediction_timeout_);
+      p.get("beacon_period", &beacon_period_);
+      double object_size = 20.0, voxel_size_ratio = 0.01;
+      p.get("object_size", &object_size);
+      p.get("voxel_size_ratio", &voxel_size_ratio);
+      mapnbv::ConfigReader planner = p.child("planner");
+      if (!planner.has("voxel_size")) {
+        p.checkPositive("object_size", object_size);
+        p.checkPositive("voxel_size_ratio", voxel_size_ratio);
+      }
+      config_ = mapnbv::NbvPlannerConfig::fromConfig(planner);
+      if (!planner.has("voxel_size")) {
+        config_.voxel_size = voxel_size_ratio * object_size;  // as fusion's default
+        config_.visibility.point_spacing = config_.voxel_size;
+      }
+      planner.rejectUnknownKeys();
+      p.rejectUnknownKeys();
+      p.checkNonNegative("robot_id", robot_id_);
+      p.checkOneOf("motion_mode", motion_mode_, {"teleport", "fly"});
+      p.checkRange("tau", stopping_.tau, 0.0, 1.0);
+      p.checkRange("max_iterations", stopping_.max_iterations, 1, 100000);
+      p.checkPositive("claim_timeout", claim_timeout_);
+      p.checkPositive("neighbour_timeout", neighbour_timeout_);
+      p.checkPositive("observation_timeout", observation_timeout_);
+      p.checkPositive("prediction_timeout", prediction_timeout_);
+      p.checkPositive("beacon_period", beacon_period_);
+      planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
+    } catch (const mapnbv::InputError& e) {
+      NODELET_FATAL("planner: %s", e.what());
+      throw;
+    }
+    goal_view_pub_ = nh.advertise<geometry_msgs::PoseStamped>("goal_view", 1);
+    goal_path_pub_ = nh.advertise<nav_msgs::Path>("goal_path", 1, true);
+    capture_pub_ = nh.advertise<std_msgs::Empty>("capture", 1);
+    claim_pub_ = nh.advertise<mapnbv_msgs::Claim>("outbox/claims", 10);
+    beacon_pub_ = nh.advertise<mapnbv_msgs::Beacon>("outbox/beacons", 10);
+    status_pub_ = nh.advertise<mapnbv_msgs::PlannerStatus>("planner_status", 10, true);
+    subs_.push_back(nh.subscribe<mapnbv_msgs::FusionStatus>("fusion_status", 10, [this](const mapnbv_msgs::FusionStatus::ConstPtr& m) {
+      update([&] { fusion_ = *m; have_fusion_ = true; });
+    }));
+    subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>("fused_cloud", 2, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
+      update([&] { fused_ = m; });
+    }));
+    subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>("predicted_cloud", 2, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
+      update([&] { predicted_ = m; });
+    }));
+    subs_.push_back(nh.subscribe<mapnbv_msgs::OctomapBinary>("octomap", 2, [this](const mapnbv_msgs::OctomapBinary::ConstPtr& m) {
+      update([&] { octomap_ = m; });
+    }));
+    subs_.push_back(nh.subscribe<mapnbv_msgs::RobotState>("state", 10, [this](const mapnbv_msgs::RobotState::ConstPtr& m) {
+      update([&] { state_ = *m; have_state_ = true; });
+    }));
+    subs_.push_back(nh.subscribe<mapnbv_msgs::Claim>("inbox/claims", 50, [this](const mapnbv_msgs::Claim::ConstPtr& m) {
+      update([&] { claims_[{static_cast<int>(m->robot_id), static_cast<int>(m->round)}] = m; });
+    }));
+    subs_.push_back(nh.subscribe<mapnbv_msgs::Beacon>("inbox/beacons", 50, [this](const mapnbv_msgs::Beacon::ConstPtr& m) {
+      if (static_cast<int>(m->robot_id) == robot_id_) return;
+      update([&] { neighbours_[static_cast<int>(m->robot_id)] = {*m, ros::WallTime::now()}; });
+    }));
+    beacon_timer_ = nh.createWallTimer(ros::WallDuration(beacon_period_), [this](const ros::WallTimerEvent&) { sendBeacon(); });
+    running_ = true;
+    worker_ = std::thread([this] { run(); });
+    NODELET_INFO("planner for robot %d: %s mode, lambda %.2f, tau %.2f, %s visibility, %s distance, voxel %.3f m",
+                 robot_id_, motion_mode_.c_str(), config_.lambda, stopping_.tau, config_.visibility.type.c_str(),
+                 config_.distance.c_str(), config_.voxel_size);
+  }
+
+  template <typename F>
+  void update(F f) {
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      f();
+    }
+    cv_.notify_all();
+  }
+
+  // Wait (wall clock) until pred() holds under the lock; false on timeout or shutdown.
+  template <typename P>
+  bool waitFor(std::unique_lock<std::mutex>& l, double timeout, P pred) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
+    while (running_ && ros::ok() && !pred()) {
+      if (Clock::now() >= deadline) return pred();
+      // Wake at least every 100 ms to notice shutdown.
+      cv_.wait_until(l, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
+    }
+    return running_ && ros::ok() && pred();
+  }
+
+  std::uint32_t perRobot(int id) const {
+    return id < static_cast<int>(fusion_.observations_per_robot.size()) ? fusion_.observations_per_robot[id] : 0;
+  }
+
+  // Subgraph members this round: self plus robots whose beacons are fresh (sorted by id).
+  std::vector<int> subgraph() const {
+    std::vector<int> m{robot_id_};
+    const ros::WallTime now = ros::WallTime::now();
+    for (const auto& kv : neighbours_)
+      if ((now - kv.second.received).toSec() <= neighbour_timeout_) m.push_back(kv.first);
+    std::sort(m.begin(), m.end());
+    return m;
+  }
+
+  void sendBeacon() {
+    mapnbv_msgs::Beacon b;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      if (!have_state_) return;
+      b.header.stamp = ros::Time::now();
+      b.header.frame_id = world_frame_;
+      b.robot_id = robot_id_;
+      b.round = round_;
+      b.captures = static_cast<std::uint32_t>(state_.captures);
+      b.active = !stopped_;
+      b.pose = state_.pose;
+    }
+    beacon_pub_.publish(b);
+  }
+
+  void run() {
+    std::unique_lock<std::mutex> l(mutex_);
+    // The mission starts once the first capture is fused.
+    while (running_ && ros::ok() && !waitFor(l, observation_timeout_, [&] { return have_state_ && have_fusion_ && fusion_.own_observations >= 1; }))
+      NODELET_WARN("planner %d: still waiting for the first fused capture", robot_id_);
+    std::size_t points_before = 0;
+    while (running_ && ros::ok()) {
+      const std::uint32_t expected = round_ + 1;  // captures so far: the start plus one per round
+      if (!waitFor(l, observation_timeout_, [&] {
+            return state_.captures >= expected && !state_.moving && fusion_.own_observations >= expected && fused_;
+          })) {
+        if (!running_ || !ros::ok()) break;
+        NODELET_WARN("planner %d: capture %u not fused after %.0f s; still waiting", robot_id_, expected, observation_timeout_);
+        continue;
+      }
+      // Observations of this round from the subgraph (each member has taken up to `expected`).
+      const std::vector<int> members = subgraph();
+      waitFor(l, observation_timeout_, [&] {
+        for (int k : members) {
+          if (k == robot_id_) continue;
+          auto it = neighbours_.find(k);
+          const std::uint32_t have = it == neighbours_.end() ? 0 : it->second.beacon.captures;
+          if (perRobot(k) < std::min(expected, have)) return false;
+        }
+        return true;
+      });
+      const std::size_t points_now = fusion_.points_seen;
+      const double novelty = stopping_.novelty(points_before, points_now);
+      if (round_ > 0 && stopping_.shouldStop(points_before, points_now, static_cast<int>(round_))) {
+        stopped_ = true;
+        publishStatus("stopped", members, {}, {}, points_now, novelty, nullptr);
+        NODELET_INFO("planner %d: stopped at round %u (novelty %.3f, %zu points)", robot_id_, round_, novelty, points_now);
+        break;
+      }
+      points_before = points_now;
+      // The prediction of (at least) this fused cloud.
+      const ros::Time fused_stamp = fused_->header.stamp;
+      if (!waitFor(l, prediction_timeout_, [&] { return predicted_ && predicted_->header.stamp >= fused_stamp; }))
+        NODELET_WARN("planner %d: no prediction for the fused cloud after %.0f s: planning on the observation", robot_id_,
+                     prediction_timeout_);
+      // Claims of the lower-ID, still active members for this round.
+      std::vector<int> lower;
+      for (int k : members)
+        if (k < robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) lower.push_back(k);
+      const int round = static_cast<int>(round_);
+      waitFor(l, claim_timeout_, [&] {
+        for (int k : lower)
+          if (!claims_.count({k, round})) return false;
+        return true;
+      });
+      std::vector<mapnbv::Claim> claims;
+      std::vector<std::uint32_t> used, missed;
+      for (int k : lower) {
+        auto it = claims_.find({k, round});
+        if (it == claims_.end()) {
+          missed.push_back(k);
+          NODELET_WARN("planner %d: claim of robot %d for round %d did not arrive within %.1f s; skipped", robot_id_, k,
+                       round, claim_timeout_);
+          continue;
+        }
+        used.push_back(k);
+        mapnbv::Claim c;
+        c.robot_id = k;
+        c.round = round;
+        for (auto v : it->second->voxels) c.voxels.push_back(mapnbv::unpackVoxelKey(v));
+        claims.push_back(std::move(c));
+      }
+      // Decide on copies, without holding the lock.
+      const auto observed_msg = fused_;
+      const auto predicted_msg = predicted_ && predicted_->header.stamp >= fused_stamp ? predicted_ : fused_;
+      const auto octomap_msg = octomap_;
+      mapnbv::Transform pose;
+      try {
+        pose = fromPose(state_.pose, "state.pose");
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR("planner %d: %s; waiting for a valid pose", robot_id_, e.what());
+        continue;
+      }
+      l.unlock();
+      mapnbv::NbvDecision decision;
+      bool ok = true;
+      try {
+        const mapnbv::PointCloud observed = fromPointCloud2(*observed_msg, "fused_cloud");
+        const mapnbv::PointCloud predicted = fromPointCloud2(*predicted_msg, "predicted_cloud");
+        std::unique_ptr<mapnbv::SceneOccupancy> occupancy;
+        if (config_.distance == "path") {
+          if (!octomap_msg) throw mapnbv::InputError("octomap", "no OctoMap received yet");
+          occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
+                                                         octomap_msg->resolution);
+        }
+        decision = planner_->decide(pose, observed, predicted, occupancy.get(), claims);
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());
+        ok = false;
+      }
+      l.lock();
+      const bool chosen = ok && decision.status == mapnbv::NbvDecision::Status::kChosen;
+      broadcastClaim(round, chosen ? &decision : nullptr);
+      publishStatus(!ok ? "error"
+                        : decision.status == mapnbv::NbvDecision::Status::kChosen      ? "chosen"
+                          : decision.status == mapnbv::NbvDecision::Status::kNoGain ? "no_gain"
+                                                                                    : "no_feasible_candidate",
+                    members, used, missed, points_now, novelty, ok ? &decision : nullptr);
+      NODELET_INFO("planner %d round %d: %s", robot_id_, round, ok ? decision.describe().c_str() : "error");
+      ++round_;
+      if (chosen) sendGoal(decision.chosen());
+      else capture_pub_.publish(std_msgs::Empty());  // hold: capture again where we are
+    }
+    // Tell the subgraph we are done.
+    l.unlock();
+    sendBeacon();
+  }
+
+  void broadcastClaim(int round, const mapnbv::NbvDecision* d) {
+    mapnbv_msgs::Claim c;
+    c.header.stamp = ros::Time::now();
+    c.header.frame_id = world_frame_;
+    c.robot_id = robot_id_;
+    c.round = round;
+    c.voxel_size = config_.voxel_size;
+    c.holding = d == nullptr;
+    if (d) {
+      const auto& e = d->chosen();
+      c.view = toPose(e.view.pose());
+      c.gain = static_cast<std::uint32_t>(e.gain);
+      c.voxels.reserve(e.new_voxels.size());
+      for (const auto& k : e.new_voxels)
+        if (mapnbv::packableKey(k)) c.voxels.push_back(mapnbv::packVoxelKey(k));
+    } else {
+      c.view = state_.pose;
+    }
+    claim_pub_.publish(c);
+  }
+
+  void publishStatus(const std::string& status, const std::vector<int>& members, const std::vector<std::uint32_t>& used,
+                     const std::vector<std::uint32_t>& missed, std::size_t points, double novelty,
+                     const mapnbv::NbvDecision* d) {
+    mapnbv_msgs::PlannerStatus s;
+    s.header.stamp = ros::Time::now();
+    s.robot_id = robot_id_;
+    s.round = round_;
+    s.status = status;
+    s.subgraph.assign(members.begin(), members.end());
+    s.claims_used = used;
+    s.claims_missed = missed;
+    s.points_seen = static_cast<std::uint32_t>(points);
+    s.novelty = novelty;
+    if (d) {
+      s.max_gain = static_cast<std::uint32_t>(d->max_gain);
+      s.planning_ms = d->planning_ms;
+      s.candidates = static_cast<std::uint32_t>(d->candidates.size());
+      s.paths_planned = d->paths_planned;
+      if (d->status == mapnbv::NbvDecision::Status::kChosen) {
+        s.gain = static_cast<std::uint32_t>(d->chosen().gain);
+        s.path_length = d->chosen().distance;
+      }
+    }
+    status_pub_.publish(s);
+  }
+
+  void sendGoal(const mapnbv::CandidateEvaluation& e) {
+    const mapnbv::Transform goal = e.view.pose();
+    if (motion_mode_ == "teleport") {
+      geometry_msgs::PoseStamped g;
+      g.header.frame_id = world_frame_;
+      g.header.stamp = ros::Time::now();
+      g.pose = toPose(goal);
+      goal_view_pub_.publish(g);
+      return;
+    }
+    nav_msgs::Path path;
+    path.header.frame_id = world_frame_;
+    path.header.stamp = ros::Time::now();
+    const auto& w = e.path.waypoints;
+    for (size_t i = 1; i < w.size(); ++i) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path.header;
+      // Face along the flight until the last waypoint, which takes the view's yaw.
+      const double yaw = i + 1 == w.size() ? e.view.yaw : mapnbv::yawFacing(w[i - 1], w[i]);
+      ps.pose = toPose(mapnbv::poseFromXYZYaw(w[i], yaw));
+      path.poses.push_back(ps);
+    }
+    if (path.poses.empty()) {
+      capture_pub_.publish(std_msgs::Empty());
+      return;
+    }
+    goal_path_pub_.publish(path);
+  }
+
+  int robot_id_ = 0;
+  std::string world_frame_ = "world", motion_mode_ = "fly";
+  double claim_timeout_ = 5.0, neighbour_timeout_ = 3.0, observation_timeout_ = 30.0, prediction_timeout_ = 10.0,
+         beacon_period_ = 0.5;
+  mapnbv::StoppingRule stopping_;
+  mapnbv::NbvPlannerConfig config_;
+  std::unique_ptr<mapnbv::NbvPlanner> planner_;
+  ros::Publisher goal_view_pub_, goal_path_pub_, capture_pub_, claim_pub_, beacon_pub_, status_pub_;
+  std::vector<ros::Subscriber> subs_;
+  ros::WallTimer beacon_timer_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::thread worker_;
+  std::atomic<bool> running_{false};
+  // Guarded by mutex_:
+  mapnbv_msgs::FusionStatus fusion_;
+  mapnbv_msgs::RobotState state_;
+  bool have_fusion_ = false, have_state_ = false, stopped_ = false;
+  std::uint32_t round_ = 0;
+  sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
+  mapnbv_msgs::OctomapBinary::ConstPtr octomap_;
+  std::map<std::pair<int, int>, mapnbv_msgs::Claim::ConstPtr> claims_;
+  std::map<int, NeighbourInfo> neighbours_;
+};
+
+}  // namespace mapnbv_ros
+
+PLUGINLIB_EXPORT_CLASS(mapnbv_ros::PlannerNodelet, nodelet::Nodelet)

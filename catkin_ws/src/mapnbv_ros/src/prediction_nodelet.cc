@@ -1,0 +1,48 @@
+// Prediction nodelet (per robot): fused object cloud -> predicted complete object (paper
+// Algorithm 1, line 6), through the core Predictor chosen by ~type (none | network | ...).
+// Subscribes fused_cloud; publishes predicted_cloud (same stamp as the fused cloud it came from).
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/PointCloud2.h>
+
+#include "mapnbv/completion/predictor.h"
+#include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/ros_params.h"
+
+namespace mapnbv_ros {
+
+class PredictionNodelet : public nodelet::Nodelet {
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    try {
+      mapnbv::ConfigReader params = paramReader(getPrivateNodeHandle());
+      const mapnbv::PredictorConfig config = mapnbv::PredictorConfig::fromConfig(params);
+      params.rejectUnknownKeys();
+      predictor_ = mapnbv::Predictor::create(config);
+      NODELET_INFO("prediction: type '%s'", config.type.c_str());
+    } catch (const mapnbv::InputError& e) {
+      NODELET_FATAL("prediction: %s", e.what());
+      throw;
+    }
+    pub_ = nh.advertise<sensor_msgs::PointCloud2>("predicted_cloud", 2, true);
+    sub_ = nh.subscribe<sensor_msgs::PointCloud2>("fused_cloud", 2, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
+      try {
+        const mapnbv::PointCloud observed = fromPointCloud2(*m, "fused_cloud");
+        if (observed.empty()) {
+          NODELET_WARN_THROTTLE(5.0, "prediction: fused cloud is empty; nothing to predict yet");
+          return;
+        }
+        pub_.publish(toPointCloud2(predictor_->predict(observed), m->header.frame_id, m->header.stamp));
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR("prediction: rejected input: %s", e.what());
+      }
+    });
+  }
+  std::unique_ptr<mapnbv::Predictor> predictor_;
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+};
+
+}  // namespace mapnbv_ros
+
+PLUGINLIB_EXPORT_CLASS(mapnbv_ros::PredictionNodelet, nodelet::Nodelet)

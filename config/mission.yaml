@@ -1,0 +1,5 @@
+# Mission monitor (evaluation only): scores the team after every planning round.
+voxel_size_ratio: 0.01          # team cloud voxel = ratio * object size (as fusion)
+coverage_threshold_ratio: 0.02  # a ground-truth point is covered within ratio * object size
+mission_timeout: 900.0          # wall seconds before giving up and writing what was gathered
+title: "Main job: MAP-NBV mission"

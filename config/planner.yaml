@@ -1,0 +1,37 @@
+# MAP-NBV planner nodelet (private parameters; robot_id, motion_mode and object_size come from
+# the launch file).
+world_frame: world
+tau: 0.95                 # stop when |S_{t-1}| / |S_t| > tau (paper)
+max_iterations: 12        # hard cap on planning rounds
+claim_timeout: 5.0        # wall s to wait for each lower-ID neighbour's claim, then skip it
+neighbour_timeout: 3.0    # wall s: a robot whose beacon is older is out of the subgraph
+observation_timeout: 30.0 # wall s to wait for captures to be fused
+prediction_timeout: 10.0  # wall s to wait for the prediction of the fused cloud
+beacon_period: 0.5        # wall s between presence beacons
+voxel_size_ratio: 0.01    # gain voxels = ratio * object size (as fusion)
+planner:
+  lambda: 0.9             # gain threshold: candidates with >= lambda * max gain (authors' code)
+  distance: path          # path: RRT-Connect through the OctoMap | euclidean (free-floating cameras)
+  candidates:
+    step_deg: 30.0
+    rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
+  visibility:
+    type: hpr             # hpr (Katz et al. 2007) | zbuffer
+    hpr_radius_exponent: 1.5
+    zbuffer_scale: 0.25
+  path_planner:
+    robot_radius: 0.5
+    unknown_margin: 0.5   # unknown cells within the predicted box + margin count as occupied
+    bounds_margin: 15.0
+    min_height: 0.5
+    ground_height: 0.0
+    max_iterations: 4000
+    max_time: 0.5
+    check_resolution: 0.25
+    simplify_iterations: 50
+  camera:                 # the robots' depth camera (as in the simulator YAML)
+    width: 640
+    height: 480
+    hfov_deg: 90.0
+    min_range: 0.2
+    max_range: 80.0
