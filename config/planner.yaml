@@ -5,7 +5,8 @@ tau: 0.95                 # stop when |S_{t-1}| / |S_t| > tau (paper)
 max_iterations: 12        # hard cap on planning rounds
 claim_timeout: 5.0        # wall s to wait for each lower-ID neighbour's claim, then skip it
 neighbour_timeout: 3.0    # wall s: a robot whose beacon is older is out of the subgraph
-observation_timeout: 30.0 # wall s to wait for captures to be fused
+observation_timeout: 30.0 # wall s to wait for the own capture to be fused
+neighbour_observation_timeout: 5.0  # wall s to wait for the subgraph's newest captures
 prediction_timeout: 10.0  # wall s to wait for the prediction of the fused cloud
 beacon_period: 0.5        # wall s between presence beacons
 voxel_size_ratio: 0.01    # gain voxels = ratio * object size (as fusion)

@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros sensor_msgs geometry_msgs
-  nav_msgs std_msgs rosgraph_msgs topic_tools mapnbv_msgs mapnbv_core)
+  nav_msgs std_msgs rosgraph_msgs mapnbv_msgs mapnbv_core)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(

@@ -16,7 +16,6 @@
   <depend>nav_msgs</depend>
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
-  <depend>topic_tools</depend>
   <depend>mapnbv_msgs</depend>
   <depend>mapnbv_core</depend>
   <depend>yaml-cpp</depend>

@@ -222,3 +222,21 @@ TEST(ClaimEncoding, PackedKeysRoundTrip) {
   EXPECT_FALSE(packableKey(VoxelKey(1048576, 0, 0)));
   EXPECT_NE(packVoxelKey(VoxelKey(1, 0, 0)), packVoxelKey(VoxelKey(0, 1, 0)));
 }
+
+TEST(PathPlanner, AStartInUnknownSpaceNearTheObjectCanStillLeave) {
+  // Nothing observed yet: everything is unknown, and the start lies inside the object's box +
+  // margin. The robot occupies its own position, so it must be able to move away.
+  SceneOccupancy occ(0.2);
+  occ.insertScan(Eigen::Vector3d(-10, 0, 2), PointCloud{{-9.f, 0.f, 2.f}}, PointCloud{{10.f, 0.f, 2.f}});
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.3;
+  cfg.unknown_margin = 1.0;
+  Eigen::AlignedBox3d box(Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 4));
+  PathPlanner planner(occ, box, cfg);
+  // Start just inside the margin on the swept (free) line; goal further out on it.
+  const auto path = planner.plan(Eigen::Vector3d(-2.8, 0, 2), Eigen::Vector3d(-8, 0, 2));
+  ASSERT_TRUE(path.has_value());
+  EXPECT_NEAR(path->length, 5.2, 1e-6);
+  // But a goal in unknown space near the object stays infeasible.
+  EXPECT_FALSE(planner.plan(Eigen::Vector3d(-8, 0, 2), Eigen::Vector3d(-2.8, 1.5, 2)).has_value());
+}

@@ -4,5 +4,6 @@ uint32 robot_id
 uint32 own_observations          # own captures fused
 uint32 neighbour_observations    # observations received from neighbours and fused
 uint32[] observations_per_robot  # index = robot id: captures of that robot fused here
+int64[] latest_sequence_per_robot  # index = robot id: newest capture sequence fused (-1: none)
 uint32 points_seen               # voxels of the fused object cloud (|S|)
 uint32 rejected_inputs           # malformed or non-finite inputs dropped

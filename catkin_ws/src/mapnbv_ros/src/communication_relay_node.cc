@@ -3,10 +3,14 @@
 // latency, and counts bytes per message type. Each robot publishes on /<robot>/outbox/<channel>
 // and receives on /<robot>/inbox/<channel>; with real radios the same nodes run with the inbox
 // and outbox remapped onto the radio's topics, no code change.
+#include <mapnbv_msgs/Beacon.h>
+#include <mapnbv_msgs/Claim.h>
+#include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/RobotState.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
-#include <topic_tools/shape_shifter.h>
+
+#include <functional>
 
 #include <map>
 #include <mutex>
@@ -17,8 +21,6 @@
 #include "mapnbv_ros/ros_params.h"
 
 namespace {
-
-using topic_tools::ShapeShifter;
 
 struct ChannelStats {
   std::uint64_t messages_sent = 0, bytes_sent = 0;          // accepted from a robot's outbox
@@ -57,9 +59,10 @@ class CommunicationRelay {
         known_[i] = positions_[i].allFinite();
       }));
       for (const auto& c : channels) {
-        subs_.push_back(nh_.subscribe<ShapeShifter>(ns + "/outbox/" + c, 50, [this, i, c](const ShapeShifter::ConstPtr& m) {
-          onMessage(i, c, m);
-        }));
+        if (c == "observations") addChannel<mapnbv_msgs::Observation>(i, c);
+        else if (c == "claims") addChannel<mapnbv_msgs::Claim>(i, c);
+        else if (c == "beacons") addChannel<mapnbv_msgs::Beacon>(i, c);
+        else p.fail("channels", "unknown channel '" + c + "' (known: observations, claims, beacons)");
       }
     }
     stats_pub_ = nh_.advertise<std_msgs::String>("/relay/stats", 1, true);
@@ -75,51 +78,52 @@ class CommunicationRelay {
   struct Pending {
     int to;
     std::string channel;
-    ShapeShifter::ConstPtr msg;
+    std::function<void()> publish;
+    std::uint32_t bytes;
   };
 
-  void onMessage(int from, const std::string& channel, const ShapeShifter::ConstPtr& msg) {
+  // Inbox publishers are advertised up front (latched, for late subscribers), so nothing sent
+  // early is lost to a connection still being set up.
+  template <typename M>
+  void addChannel(int robot, const std::string& channel) {
+    const std::string ns = "/" + prefix_ + std::to_string(robot);
+    inbox_[{robot, channel}] = nh_.advertise<M>(ns + "/inbox/" + channel, 50, true);
+    subs_.push_back(nh_.subscribe<M>(ns + "/outbox/" + channel, 50, [this, robot, channel](const typename M::ConstPtr& m) {
+      const std::uint32_t bytes = ros::serialization::serializationLength(*m);
+      onMessage(robot, channel, bytes, [this, channel, m](int to) { inbox_[{to, channel}].publish(m); });
+    }));
+  }
+
+  void onMessage(int from, const std::string& channel, std::uint32_t bytes, const std::function<void(int)>& publish_to) {
     std::lock_guard<std::mutex> l(mutex_);
     ChannelStats& s = stats_[channel];
     ++s.messages_sent;
-    s.bytes_sent += msg->size();
+    s.bytes_sent += bytes;
     // Robots without a known position yet are reachable only by themselves.
     std::vector<Eigen::Vector3d> pos = positions_;
     for (int k = 0; k < num_robots_; ++k)
       if (!known_[k]) pos[k] = Eigen::Vector3d::Constant(1e9 * (k + 1));
-    const auto groups = mapnbv::communicationSubgraphs(pos, range_);
-    for (const auto& g : groups) {
-      if (std::find(g.begin(), g.end(), from) == g.end()) {
-        continue;
-      }
+    for (const auto& g : mapnbv::communicationSubgraphs(pos, range_)) {
+      if (std::find(g.begin(), g.end(), from) == g.end()) continue;
+      s.messages_out_of_range += num_robots_ - static_cast<int>(g.size());
       for (int to : g) {
         if (to == from) continue;
         if (loss_ > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss_) {
           ++s.messages_dropped;
           continue;
         }
-        if (latency_ > 0.0) {
-          queue_.emplace(ros::WallTime::now() + ros::WallDuration(latency_), Pending{to, channel, msg});
-        } else {
-          deliver(Pending{to, channel, msg});
-        }
+        Pending p{to, channel, [publish_to, to] { publish_to(to); }, bytes};
+        if (latency_ > 0.0) queue_.emplace(ros::WallTime::now() + ros::WallDuration(latency_), std::move(p));
+        else deliver(p);
       }
-      s.messages_out_of_range += num_robots_ - static_cast<int>(g.size());
     }
   }
 
   void deliver(const Pending& p) {
-    const std::string topic = "/" + prefix_ + std::to_string(p.to) + "/inbox/" + p.channel;
-    auto it = pubs_.find(topic);
-    if (it == pubs_.end()) {
-      // Latched: a robot that subscribes late still gets the last message of each channel.
-      it = pubs_.emplace(topic, p.msg->advertise(nh_, topic, 50, true)).first;
-      ros::WallDuration(0.05).sleep();  // let the first subscriber connect before the first message
-    }
-    it->second.publish(*p.msg);
+    p.publish();
     ChannelStats& s = stats_[p.channel];
     ++s.messages_delivered;
-    s.bytes_delivered += p.msg->size();
+    s.bytes_delivered += p.bytes;
   }
 
   void deliverDue() {
@@ -153,7 +157,7 @@ class CommunicationRelay {
   std::vector<Eigen::Vector3d> positions_;
   std::vector<bool> known_;
   std::vector<ros::Subscriber> subs_;
-  std::map<std::string, ros::Publisher> pubs_;
+  std::map<std::pair<int, std::string>, ros::Publisher> inbox_;
   std::map<std::string, ChannelStats> stats_;
   std::multimap<ros::WallTime, Pending> queue_;
   ros::Publisher stats_pub_;

@@ -104,8 +104,12 @@ class FusionNodelet : public nodelet::Nodelet {
       if (kv.first == robot_id_) s.own_observations = kv.second;
       else s.neighbour_observations += kv.second;
       if (kv.first >= 0 && kv.first < 100000) {
-        if (s.observations_per_robot.size() <= static_cast<size_t>(kv.first)) s.observations_per_robot.resize(kv.first + 1, 0);
+        if (s.observations_per_robot.size() <= static_cast<size_t>(kv.first)) {
+          s.observations_per_robot.resize(kv.first + 1, 0);
+          s.latest_sequence_per_robot.resize(kv.first + 1, -1);
+        }
         s.observations_per_robot[kv.first] = kv.second;
+        s.latest_sequence_per_robot[kv.first] = static_cast<int64_t>(fusion_->latestSequencePerRobot().at(kv.first));
       }
     }
     s.points_seen = static_cast<uint32_t>(fusion_->pointsSeen());

@@ -64,6 +64,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.get("claim_timeout", &claim_timeout_);
       p.get("neighbour_timeout", &neighbour_timeout_);
       p.get("observation_timeout", &observation_timeout_);
+      p.get("neighbour_observation_timeout", &neighbour_observation_timeout_);
       p.get("prediction_timeout", &prediction_timeout_);
       p.get("beacon_period", &beacon_period_);
       double object_size = 20.0, voxel_size_ratio = 0.01;
@@ -88,6 +89,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.checkPositive("claim_timeout", claim_timeout_);
       p.checkPositive("neighbour_timeout", neighbour_timeout_);
       p.checkPositive("observation_timeout", observation_timeout_);
+      p.checkPositive("neighbour_observation_timeout", neighbour_observation_timeout_);
       p.checkPositive("prediction_timeout", prediction_timeout_);
       p.checkPositive("beacon_period", beacon_period_);
       planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
@@ -154,8 +156,10 @@ class PlannerNodelet : public nodelet::Nodelet {
     return running_ && ros::ok() && pred();
   }
 
-  std::uint32_t perRobot(int id) const {
-    return id < static_cast<int>(fusion_.observations_per_robot.size()) ? fusion_.observations_per_robot[id] : 0;
+  // Captures of robot `id` up to its newest one fused here (gaps from times out of range are
+  // not waited for: they are not coming).
+  std::int64_t capturesUpToLatest(int id) const {
+    return id < static_cast<int>(fusion_.latest_sequence_per_robot.size()) ? fusion_.latest_sequence_per_robot[id] + 1 : 0;
   }
 
   // Subgraph members this round: self plus robots whose beacons are fresh (sorted by id).
@@ -199,14 +203,15 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_WARN("planner %d: capture %u not fused after %.0f s; still waiting", robot_id_, expected, observation_timeout_);
         continue;
       }
-      // Observations of this round from the subgraph (each member has taken up to `expected`).
+      // Observations of this round from the subgraph: each member's newest capture (up to
+      // `expected`, the number of captures a robot has taken at this round) is fused.
       const std::vector<int> members = subgraph();
-      waitFor(l, observation_timeout_, [&] {
+      waitFor(l, neighbour_observation_timeout_, [&] {
         for (int k : members) {
           if (k == robot_id_) continue;
           auto it = neighbours_.find(k);
-          const std::uint32_t have = it == neighbours_.end() ? 0 : it->second.beacon.captures;
-          if (perRobot(k) < std::min(expected, have)) return false;
+          const std::int64_t have = it == neighbours_.end() ? 0 : it->second.beacon.captures;
+          if (capturesUpToLatest(k) < std::min<std::int64_t>(expected, have)) return false;
         }
         return true;
       });
@@ -228,19 +233,27 @@ class PlannerNodelet : public nodelet::Nodelet {
       std::vector<int> lower;
       for (int k : members)
         if (k < robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) lower.push_back(k);
+      // In a subgraph that formed from robots at different rounds, a neighbour's decision for
+      // this round or a later one is its current intention: use its newest such claim.
       const int round = static_cast<int>(round_);
+      auto newestClaim = [&](int k) {
+        auto it = claims_.lower_bound({k + 1, -1});
+        if (it == claims_.begin()) return claims_.end();
+        --it;
+        return it->first.first == k && it->first.second >= round ? it : claims_.end();
+      };
       waitFor(l, claim_timeout_, [&] {
         for (int k : lower)
-          if (!claims_.count({k, round})) return false;
+          if (newestClaim(k) == claims_.end()) return false;
         return true;
       });
       std::vector<mapnbv::Claim> claims;
       std::vector<std::uint32_t> used, missed;
       for (int k : lower) {
-        auto it = claims_.find({k, round});
+        auto it = newestClaim(k);
         if (it == claims_.end()) {
           missed.push_back(k);
-          NODELET_WARN("planner %d: claim of robot %d for round %d did not arrive within %.1f s; skipped", robot_id_, k,
+          NODELET_WARN("planner %d: no claim of robot %d for round >= %d within %.1f s; skipped", robot_id_, k,
                        round, claim_timeout_);
           continue;
         }
@@ -375,7 +388,8 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   int robot_id_ = 0;
   std::string world_frame_ = "world", motion_mode_ = "fly";
-  double claim_timeout_ = 5.0, neighbour_timeout_ = 3.0, observation_timeout_ = 30.0, prediction_timeout_ = 10.0,
+  double claim_timeout_ = 5.0, neighbour_timeout_ = 3.0, observation_timeout_ = 30.0,
+         neighbour_observation_timeout_ = 5.0, prediction_timeout_ = 10.0,
          beacon_period_ = 0.5;
   mapnbv::StoppingRule stopping_;
   mapnbv::NbvPlannerConfig config_;

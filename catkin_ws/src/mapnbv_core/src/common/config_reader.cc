@@ -42,7 +42,8 @@ ConfigReader ConfigReader::fromFile(const std::string& path) {
     throw InputError(path, std::string("not valid YAML: ") + e.what());
   }
   ConfigReader reader(root, path);
-  reader.base_dir_ = std::filesystem::absolute(path).parent_path().string();
+  // Resolve symlinks: relative paths are relative to where the file really is.
+  reader.base_dir_ = std::filesystem::weakly_canonical(std::filesystem::absolute(path)).parent_path().string();
   return reader;
 }
 

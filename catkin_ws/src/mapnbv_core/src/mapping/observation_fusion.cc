@@ -33,6 +33,8 @@ bool ObservationFusion::integrate(const Observation& obs) {
   object_.insert(obs.object_points);
   if (obs.sensor_origin.allFinite()) occupancy_->insertScan(obs.sensor_origin, obs.scene_points, obs.free_ray_ends);
   ++per_robot_[obs.robot_id];
+  auto it = latest_.find(obs.robot_id);
+  if (it == latest_.end() || obs.sequence > it->second) latest_[obs.robot_id] = obs.sequence;
   return true;
 }
 

@@ -112,7 +112,9 @@ bool PathPlanner::isFree(const Eigen::Vector3d& p) const {
         const Eigen::Vector3d q = p + d;
         const Occupancy o = occupancy_.query(q);
         if (o == Occupancy::kOccupied) return false;
-        if (o == Occupancy::kUnknown && unknown_box_.contains(q)) return false;
+        if (o == Occupancy::kUnknown && unknown_box_.contains(q) &&
+            !((q - start_).norm() <= 2.0 * r + res))  // NaN start_: no exemption
+          return false;
       }
   return true;
 }
@@ -126,6 +128,7 @@ bool PathPlanner::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b
 }
 
 std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {
+  start_ = start;
   if (!isFree(goal)) return std::nullopt;
   if (segmentFree(start, goal)) return PlannedPath{{start, goal}, (goal - start).norm()};
   if (!isFree(start)) return std::nullopt;  // cannot leave a blocked start by planning

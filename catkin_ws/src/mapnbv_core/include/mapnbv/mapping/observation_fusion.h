@@ -58,6 +58,9 @@ class ObservationFusion {
   std::size_t pointsSeen() const { return object_.size(); }
   // Observations integrated per robot id.
   const std::map<int, std::uint32_t>& observationsPerRobot() const { return per_robot_; }
+  // Highest capture sequence integrated per robot id (observations missed while out of range
+  // leave gaps in the counts; the latest sequence says how recent a neighbour's data is).
+  const std::map<int, std::uint64_t>& latestSequencePerRobot() const { return latest_; }
   const FusionConfig& config() const { return config_; }
 
  private:
@@ -66,6 +69,7 @@ class ObservationFusion {
   std::unique_ptr<SceneOccupancy> occupancy_;
   std::set<std::pair<int, std::uint64_t>> integrated_;
   std::map<int, std::uint32_t> per_robot_;
+  std::map<int, std::uint64_t> latest_;
 };
 
 }  // namespace mapnbv

@@ -4,6 +4,7 @@
 // Occupied cells are inflated by the robot radius; unknown cells near the object (inside its
 // predicted bounding box grown by a margin) count as occupied, so paths never cut through
 // unseen parts of the object. Straight segments that are free are taken as they are.
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -36,6 +37,8 @@ class PathPlanner {
   PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box, const PathPlannerConfig& config);
 
   bool isFree(const Eigen::Vector3d& p) const;
+  // The robot is where it is: unknown cells around the start of the current query are free
+  // (it occupies them), or a robot next to a just-updated unknown region could never leave.
   bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // Shortest path found within the budget; nullopt if the goal (or start) is blocked or no path
   // was found (the candidate is infeasible).
@@ -44,6 +47,7 @@ class PathPlanner {
 
  private:
   const SceneOccupancy& occupancy_;
+  mutable Eigen::Vector3d start_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::AlignedBox3d unknown_box_, bounds_;
   PathPlannerConfig config_;
 };
