@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <limits>
 
 #include "mapnbv/common/errors.h"
@@ -41,6 +42,18 @@ TEST(VoxelCloud, RepresentativeIsTheMeanOfItsPoints) {
   const PointCloud pts = v.points();
   ASSERT_EQ(pts.size(), 1u);
   EXPECT_TRUE(pts[0].isApprox(Point(0.3f, 0.4f, 0.5f), 1e-5));
+}
+
+TEST(VoxelCloud, PointsDoNotDependOnInsertionOrder) {
+  PointCloud a;
+  for (int i = 0; i < 500; ++i) a.emplace_back(std::sin(i) * 5.f, std::cos(i * 1.3f) * 5.f, 0.01f * i);
+  PointCloud b(a.rbegin(), a.rend());
+  VoxelCloud va(0.2), vb(0.2);
+  va.insert(a);
+  vb.insert(b);
+  const PointCloud pa = va.points(), pb = vb.points();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].isApprox(pb[i], 1e-6f)) << i;
 }
 
 TEST(VoxelCloud, NonFinitePointsAreIgnored) {

@@ -193,6 +193,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     // The mission starts once the first capture is fused.
     while (running_ && ros::ok() && !waitFor(l, observation_timeout_, [&] { return have_state_ && have_fusion_ && fusion_.own_observations >= 1; }))
       NODELET_WARN("planner %d: still waiting for the first fused capture", robot_id_);
+    // Discovery: hear the beacons of robots in range before the first decision.
+    waitFor(l, 2.5 * beacon_period_, [] { return false; });
     std::size_t points_before = 0;
     while (running_ && ros::ok()) {
       const std::uint32_t expected = round_ + 1;  // captures so far: the start plus one per round
@@ -203,18 +205,22 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_WARN("planner %d: capture %u not fused after %.0f s; still waiting", robot_id_, expected, observation_timeout_);
         continue;
       }
-      // Observations of this round from the subgraph: each member's newest capture (up to
-      // `expected`, the number of captures a robot has taken at this round) is fused.
+      // Observations of this round from the subgraph (Algorithm 1, line 5): each member's
+      // capture of round t (its expected-th) is fused; a member that has stopped has taken all
+      // it will. A member still flying is waited for up to neighbour_observation_timeout.
       const std::vector<int> members = subgraph();
-      waitFor(l, neighbour_observation_timeout_, [&] {
+      const bool all_in = waitFor(l, neighbour_observation_timeout_, [&] {
         for (int k : members) {
           if (k == robot_id_) continue;
-          auto it = neighbours_.find(k);
-          const std::int64_t have = it == neighbours_.end() ? 0 : it->second.beacon.captures;
-          if (capturesUpToLatest(k) < std::min<std::int64_t>(expected, have)) return false;
+          const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
+          const std::int64_t need = b.active ? expected : std::min<std::int64_t>(expected, b.captures);
+          if (capturesUpToLatest(k) < need) return false;
         }
         return true;
       });
+      if (!all_in)
+        NODELET_WARN("planner %d: round %u observations of some subgraph members did not arrive within %.1f s",
+                     robot_id_, round_, neighbour_observation_timeout_);
       const std::size_t points_now = fusion_.points_seen;
       const double novelty = stopping_.novelty(points_before, points_now);
       if (round_ > 0 && stopping_.shouldStop(points_before, points_now, static_cast<int>(round_))) {

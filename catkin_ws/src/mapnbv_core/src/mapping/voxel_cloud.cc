@@ -1,5 +1,6 @@
 #include "mapnbv/mapping/voxel_cloud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,9 +34,17 @@ std::size_t VoxelCloud::insert(const PointCloud& points) {
 }
 
 PointCloud VoxelCloud::points() const {
+  // Sorted by key: the order (and so everything downstream, e.g. the convex hulls of hidden
+  // point removal) does not depend on the order observations arrived in.
+  std::vector<std::pair<VoxelKey, const Cell*>> cells;
+  cells.reserve(voxels_.size());
+  for (const auto& kv : voxels_) cells.emplace_back(kv.first, &kv.second);
+  std::sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
+    return std::lexicographical_compare(a.first.data(), a.first.data() + 3, b.first.data(), b.first.data() + 3);
+  });
   PointCloud out;
-  out.reserve(voxels_.size());
-  for (const auto& kv : voxels_) out.push_back((kv.second.sum / kv.second.count).cast<float>());
+  out.reserve(cells.size());
+  for (const auto& c : cells) out.push_back((c.second->sum / c.second->count).cast<float>());
   return out;
 }
 
