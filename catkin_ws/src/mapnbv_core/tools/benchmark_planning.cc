@@ -1,0 +1,178 @@
+// Benchmark (prints figures, asserts nothing): one MAP-NBV planning step with k = 36 candidate
+// views and a 16k-point predicted cloud, hidden point removal vs z-buffer visibility (time and
+// how often they agree), and RRT-Connect time per query through an OctoMap of the object.
+//   mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]
+//                             [--hpr-exponent 1.5] [--zbuffer-scale 0.25]
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/mapping/scene_occupancy.h"
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/sensing/depth_segmentation.h"
+#include "mapnbv/sim/mesh_io.h"
+#include "mapnbv/sim/ray_caster.h"
+#include "mapnbv/sim/surface_sampling.h"
+
+using namespace mapnbv;
+using Clock = std::chrono::steady_clock;
+
+static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+static double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int main(int argc, char** argv) {
+  std::string mesh_path = MAPNBV_DEFAULT_MESH;
+  int points = 16384, runs = 10, threads = 2;
+  double hpr_exponent = VisibilityConfig{}.hpr_radius_exponent, zbuffer_scale = VisibilityConfig{}.zbuffer_scale;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--mesh")) mesh_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--hpr-exponent")) hpr_exponent = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--zbuffer-scale")) zbuffer_scale = std::atof(argv[i + 1]);
+  }
+  omp_set_num_threads(threads);
+  TriangleMesh mesh = loadMesh(mesh_path);
+  MeshPlacement place;
+  place.size = 20.0;
+  place.position = Eigen::Vector3d(0, 0, 2);
+  placeMesh(place, mesh_path, &mesh);
+  RayCaster rc;
+  rc.addMesh(mesh, Label::kTarget);
+  rc.commit();
+  // "Predicted" cloud: the full surface (the best a completion network could do).
+  const PointCloud predicted = sampleSurface(mesh, points, 1);
+
+  // Observed cloud and OctoMap: two captures from one side.
+  NbvPlannerConfig cfg;
+  cfg.voxel_size = 0.2;
+  cfg.visibility.point_spacing = 0.2;
+  cfg.threads = threads;
+  cfg.visibility.hpr_radius_exponent = hpr_exponent;
+  cfg.visibility.zbuffer_scale = zbuffer_scale;
+  const CameraModel cam = CameraModel::fromConfig(cfg.camera);
+  SceneOccupancy occ(0.5, 60.0);
+  PointCloud observed;
+  const auto views = generateCandidateViews(predicted, cfg.candidates);
+  for (int v : {0, 1}) {
+    Transform T = views[v].pose();
+    T.linear() = T.linear() * opticalToBodyRotation();
+    DepthImage depth;
+    LabelImage labels;
+    rc.render(cam, T, &depth, &labels, threads);
+    SegmentationConfig seg;
+    const SegmentedFrame f = segmentDepth(cam, depth, &labels, T, seg);
+    observed.insert(observed.end(), f.object_points.begin(), f.object_points.end());
+    occ.insertScan(f.sensor_origin, f.scene_points, f.free_rays_end);
+  }
+  observed = voxelDownsample(observed, cfg.voxel_size);
+  std::printf("scene: %s at 20 m, %zu predicted points, %zu observed voxels, %zu candidates, %d threads\n",
+              mesh_path.c_str(), predicted.size(), observed.size(), views.size(), threads);
+
+  // Visibility: time per candidate set and agreement between the two methods.
+  std::vector<std::vector<int>> visible[2];
+  const char* names[2] = {"hpr", "zbuffer"};
+  double vis_ms[2];
+  for (int m = 0; m < 2; ++m) {
+    VisibilityConfig vc = cfg.visibility;
+    vc.type = names[m];
+    auto est = VisibilityEstimator::create(vc);
+    std::vector<double> t;
+    for (int r = 0; r < runs; ++r) {
+      visible[m].assign(views.size(), {});
+      const auto t0 = Clock::now();
+#pragma omp parallel for schedule(dynamic, 1)
+      for (int k = 0; k < static_cast<int>(views.size()); ++k) {
+        Transform T = views[k].pose();
+        T.linear() = T.linear() * opticalToBodyRotation();
+        visible[m][k] = est->visible(predicted, cam, T);
+      }
+      t.push_back(ms(t0, Clock::now()));
+    }
+    vis_ms[m] = median(t);
+  }
+  double dice_sum = 0.0, dice_min = 1.0;
+  for (size_t k = 0; k < views.size(); ++k) {
+    std::vector<int> inter;
+    std::set_intersection(visible[0][k].begin(), visible[0][k].end(), visible[1][k].begin(), visible[1][k].end(),
+                          std::back_inserter(inter));
+    const double n = visible[0][k].size() + visible[1][k].size();
+    const double dice = n > 0 ? 2.0 * inter.size() / n : 1.0;
+    dice_sum += dice;
+    dice_min = std::min(dice_min, dice);
+  }
+  std::printf("visibility of %zu candidates: hpr median %.1f ms, zbuffer median %.1f ms\n", views.size(), vis_ms[0], vis_ms[1]);
+  // Reference: exact visibility of each predicted (surface) point by ray casting the mesh.
+  double precision[2] = {0, 0}, recall[2] = {0, 0};
+  for (size_t k = 0; k < views.size(); ++k) {
+    Transform T = views[k].pose();
+    T.linear() = T.linear() * opticalToBodyRotation();
+    const std::vector<int> in_view = pointsInView(predicted, cam, T);
+    std::vector<Eigen::Vector3f> origins(in_view.size(), T.translation().cast<float>()), dirs;
+    for (int i : in_view) dirs.push_back(predicted[i] - T.translation().cast<float>());
+    std::vector<RayHit> hits;
+    rc.castRays(origins, dirs, 2.f, &hits);
+    std::vector<int> truth;
+    for (size_t j = 0; j < in_view.size(); ++j)
+      if (hits[j].distance >= 1.f - 0.05f / dirs[j].norm()) truth.push_back(in_view[j]);  // first hit is the point
+    for (int m = 0; m < 2; ++m) {
+      std::vector<int> inter;
+      std::set_intersection(visible[m][k].begin(), visible[m][k].end(), truth.begin(), truth.end(), std::back_inserter(inter));
+      precision[m] += visible[m][k].empty() ? 1.0 : static_cast<double>(inter.size()) / visible[m][k].size();
+      recall[m] += truth.empty() ? 1.0 : static_cast<double>(inter.size()) / truth.size();
+    }
+  }
+  for (int m = 0; m < 2; ++m)
+    std::printf("  %-8s vs exact ray casting: precision %.3f, recall %.3f (mean over candidates)\n", names[m],
+                precision[m] / views.size(), recall[m] / views.size());
+  std::printf("agreement (Dice of visible sets per candidate): mean %.3f, min %.3f\n", dice_sum / views.size(), dice_min);
+
+  // Full planning step per robot (gains + selection) with Euclidean and path distances.
+  for (const std::string vis : {"hpr", "zbuffer"})
+    for (const std::string dist : {"euclidean", "path"}) {
+      NbvPlannerConfig c = cfg;
+      c.visibility.type = vis;
+      c.distance = dist;
+      NbvPlanner planner(c);
+      std::vector<double> t;
+      int planned = 0;
+      for (int r = 0; r < runs; ++r) {
+        const NbvDecision d = planner.decide(views[0].pose(), observed, predicted, &occ, {});
+        t.push_back(d.planning_ms);
+        planned = d.paths_planned;
+      }
+      std::printf("planning step (%s, %s): median %.1f ms over %d runs, %d paths planned (target <= 50 ms)\n",
+                  vis.c_str(), dist.c_str(), median(t), runs, planned);
+    }
+
+  // RRT-Connect per query: from view 0 to every other candidate.
+  Eigen::AlignedBox3d box;
+  for (const auto& p : predicted) box.extend(p.cast<double>());
+  PathPlanner pp(occ, box, cfg.path);
+  std::vector<double> t_all, t_rrt;
+  int infeasible = 0, straight = 0;
+  for (size_t k = 1; k < views.size(); ++k) {
+    const auto t0 = Clock::now();
+    const bool direct = pp.segmentFree(views[0].position, views[k].position);
+    const auto path = pp.plan(views[0].position, views[k].position);
+    const double dt = ms(t0, Clock::now());
+    t_all.push_back(dt);
+    if (!path) ++infeasible;
+    else if (direct) ++straight;
+    else t_rrt.push_back(dt);
+  }
+  std::printf("path queries: %zu, median %.2f ms; %d straight, %zu needed RRT-Connect (median %.1f ms), %d infeasible\n",
+              t_all.size(), median(t_all), straight, t_rrt.size(), median(t_rrt), infeasible);
+  return 0;
+}
