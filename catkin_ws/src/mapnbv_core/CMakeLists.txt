@@ -20,6 +20,7 @@ find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(ompl REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core dnn)
 find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -48,6 +49,7 @@ set(CORE_SOURCES
   src/completion/point_sampling.cc
   src/completion/npy_io.cc
   src/completion/predictor.cc
+  src/completion/network_predictor.cc
 )
 
 if(catkin_FOUND)
@@ -65,9 +67,9 @@ add_library(mapnbv_core SHARED ${CORE_SOURCES})
 target_include_directories(mapnbv_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
-target_include_directories(mapnbv_core PRIVATE ${OMPL_INCLUDE_DIRS})
+target_include_directories(mapnbv_core PRIVATE ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::OpenMP_CXX Threads::Threads
-  PRIVATE embree assimp ${OMPL_LIBRARIES} ${QHULL_R_LIBRARY})
+  PRIVATE embree assimp ${OMPL_LIBRARIES} ${QHULL_R_LIBRARY} opencv_core opencv_dnn)
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
@@ -81,13 +83,14 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
-  test_config test_mesh_io test_simulator test_planning test_completion)
+  test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})
       catkin_add_gtest(${t} test/${t}.cc WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
       target_link_libraries(${t} mapnbv_core gtest_main)
-      target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+      target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+        MAPNBV_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx")
     endforeach()
   endif()
 else()
@@ -96,7 +99,8 @@ else()
   foreach(t ${CORE_TESTS})
     add_executable(${t} test/${t}.cc)
     target_link_libraries(${t} mapnbv_core GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+      MAPNBV_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx")
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
 endif()

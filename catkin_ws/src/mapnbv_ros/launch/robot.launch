@@ -7,6 +7,7 @@
   <arg name="motion_mode" default="fly"/>
   <arg name="planner" default="true"/>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
+  <arg name="model_path" default="$(dirname)/../../../../models_onnx/completion.onnx"/>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="depth_segmentation" args="load mapnbv_ros/DepthSegmentation manager" output="screen">
@@ -22,6 +23,7 @@
     </node>
     <node pkg="nodelet" type="nodelet" name="prediction" args="load mapnbv_ros/Prediction manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/prediction.yaml"/>
+      <param name="model_path" value="$(arg model_path)"/>
     </node>
     <node if="$(arg planner)" pkg="nodelet" type="nodelet" name="planner" args="load mapnbv_ros/Planner manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/planner.yaml"/>

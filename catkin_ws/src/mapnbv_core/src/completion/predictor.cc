@@ -13,6 +13,8 @@ PredictorConfig PredictorConfig::fromConfig(ConfigReader& r) {
   r.get("model_path", &c.model_path);
   c.model_path = r.resolvePath(c.model_path);
   r.get("threads", &c.threads);
+  r.get("input_points", &c.input_points);
+  r.checkRange("input_points", c.input_points, 1, 1000000);
   r.checkOneOf("type", c.type, Registry<Predictor>::types());
   r.checkRange("threads", c.threads, 1, 256);
   return c;

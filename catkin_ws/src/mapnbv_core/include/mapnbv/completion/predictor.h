@@ -5,7 +5,7 @@
 //   principal_symmetry  the observation plus its reflections about the footprint's principal
 //                       vertical planes: a shape prior without learning, the planner's
 //                       stand-in until the completion network is configured
-// The completion network (OpenCV dnn) registers here too.
+//   network             the completion network (ONNX, OpenCV dnn; completion/network_predictor.h)
 #include <memory>
 #include <string>
 
@@ -16,7 +16,8 @@ namespace mapnbv {
 
 struct PredictorConfig {
   std::string type = "none";
-  std::string model_path;   // network predictors
+  std::string model_path;   // network predictors: the ONNX file
+  int input_points = 2048;  // the network's N
   int threads = 2;
 
   static PredictorConfig fromConfig(ConfigReader& reader);  // does not reject unknown keys

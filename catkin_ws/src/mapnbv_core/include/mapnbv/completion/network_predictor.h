@@ -1,0 +1,35 @@
+#pragma once
+// The point-cloud completion network (models_onnx/, PCN-style) run with OpenCV's dnn module:
+// fused cloud -> normalise (completion/normalization.h, exactly as the training data) ->
+// farthest-point sample to the network's N -> [1,1,N,3] -> network -> [1,1,M,3] -> denormalise.
+// Registered as predictor type "network".
+#include <memory>
+#include <string>
+
+#include "mapnbv/completion/predictor.h"
+
+namespace mapnbv {
+
+class CompletionNetwork {
+ public:
+  // Loads the ONNX file and checks its shapes with one forward pass. Throws InputError naming
+  // the file when it is missing, corrupt, or does not map [1,1,input_points,3] to [1,1,M,3].
+  CompletionNetwork(const std::string& onnx_path, int input_points, int threads);
+  ~CompletionNetwork();
+
+  int inputPoints() const { return input_points_; }
+  int outputPoints() const { return output_points_; }
+  // Raw network call on normalised points (exactly input_points of them).
+  PointCloud run(const PointCloud& normalized_input) const;
+  // Full prediction in the world frame from any non-empty observed cloud.
+  PointCloud complete(const PointCloud& observed) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string path_;
+  int input_points_ = 2048;
+  int output_points_ = 0;
+};
+
+}  // namespace mapnbv
