@@ -30,6 +30,9 @@ add_dependencies(mapnbv_ros_nodelets ${catkin_EXPORTED_TARGETS})
 add_executable(simulator_node src/simulator_node.cc)
 target_link_libraries(simulator_node mapnbv_ros ${catkin_LIBRARIES})
 
+add_executable(planner_node src/planner_node.cc)
+target_link_libraries(planner_node ${catkin_LIBRARIES})
+
 add_executable(mission_monitor src/mission_monitor_node.cc)
 target_link_libraries(mission_monitor mapnbv_ros ${catkin_LIBRARIES})
 
@@ -41,7 +44,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()
 
-install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node mission_monitor communication_relay
+install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node planner_node mission_monitor communication_relay
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

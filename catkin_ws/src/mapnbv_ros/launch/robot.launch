@@ -8,6 +8,7 @@
   <arg name="planner" default="true"/>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="model_path" default="$(dirname)/../../../../models_onnx/completion.onnx"/>
+  <arg name="results_dir" default=""/>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="depth_segmentation" args="load mapnbv_ros/DepthSegmentation manager" output="screen">
@@ -30,6 +31,7 @@
       <param name="robot_id" value="$(arg id)"/>
       <param name="motion_mode" value="$(arg motion_mode)"/>
       <param name="object_size" value="$(arg object_size)"/>
+      <param name="results_dir" value="$(arg results_dir)"/>
     </node>
   </group>
 </launch>

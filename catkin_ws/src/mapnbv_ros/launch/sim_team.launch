@@ -11,6 +11,7 @@
   <arg name="comm_range" default="0.0"/>
   <arg name="comm_loss" default="0.0"/>
   <arg name="comm_latency" default="0.0"/>
+  <arg name="results_dir" default=""/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
     <param name="config_file" value="$(arg scene)"/>
@@ -31,6 +32,7 @@
     <arg name="object_size" value="$(arg object_size)"/>
     <arg name="motion_mode" value="$(arg motion_mode)"/>
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
 </launch>

@@ -5,12 +5,14 @@
   <arg name="object_size" default="20.0"/>
   <arg name="motion_mode" default="fly"/>
   <arg name="planner" default="true"/>
+  <arg name="results_dir" default=""/>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <include file="$(dirname)/robot.launch">
     <arg name="id" value="$(arg id)"/>
     <arg name="object_size" value="$(arg object_size)"/>
     <arg name="motion_mode" value="$(arg motion_mode)"/>
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
   <include file="$(dirname)/team.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
@@ -19,6 +21,7 @@
     <arg name="object_size" value="$(arg object_size)"/>
     <arg name="motion_mode" value="$(arg motion_mode)"/>
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
 </launch>

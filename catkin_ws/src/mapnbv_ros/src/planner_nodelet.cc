@@ -22,12 +22,14 @@
 #include <std_msgs/Empty.h>
 
 #include <atomic>
+#include <filesystem>
 #include <condition_variable>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include "mapnbv/common/transforms.h"
+#include "mapnbv/mapping/point_cloud_io.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/planning/claim_encoding.h"
 #include "mapnbv/planning/communication_graph.h"
@@ -67,6 +69,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.get("neighbour_observation_timeout", &neighbour_observation_timeout_);
       p.get("prediction_timeout", &prediction_timeout_);
       p.get("beacon_period", &beacon_period_);
+      p.get("results_dir", &results_dir_);
       double object_size = 20.0, voxel_size_ratio = 0.01;
       p.get("object_size", &object_size);
       p.get("voxel_size_ratio", &voxel_size_ratio);
@@ -225,6 +228,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       const double novelty = stopping_.novelty(points_before, points_now);
       if (round_ > 0 && stopping_.shouldStop(points_before, points_now, static_cast<int>(round_))) {
         stopped_ = true;
+        saveFinalModel();
         publishStatus("stopped", members, {}, {}, points_now, novelty, nullptr);
         NODELET_INFO("planner %d: stopped at round %u (novelty %.3f, %zu points)", robot_id_, round_, novelty, points_now);
         break;
@@ -316,6 +320,20 @@ class PlannerNodelet : public nodelet::Nodelet {
     sendBeacon();
   }
 
+  // Paper line 14: the robot's final model (its fused cloud holds its subgraph's observations);
+  // the union over robots is the team's (mission monitor: reconstruction.ply).
+  void saveFinalModel() {
+    if (results_dir_.empty() || !fused_) return;
+    try {
+      std::filesystem::create_directories(results_dir_);
+      const std::string path = results_dir_ + "/robot_" + std::to_string(robot_id_) + "_final.ply";
+      mapnbv::writePly(path, fromPointCloud2(*fused_, "fused_cloud"));
+      NODELET_INFO("planner %d: final model saved to %s", robot_id_, path.c_str());
+    } catch (const std::exception& e) {
+      NODELET_ERROR("planner %d: cannot save the final model: %s", robot_id_, e.what());
+    }
+  }
+
   void broadcastClaim(int round, const mapnbv::NbvDecision* d) {
     mapnbv_msgs::Claim c;
     c.header.stamp = ros::Time::now();
@@ -393,7 +411,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   int robot_id_ = 0;
-  std::string world_frame_ = "world", motion_mode_ = "fly";
+  std::string world_frame_ = "world", motion_mode_ = "fly", results_dir_;
   double claim_timeout_ = 5.0, neighbour_timeout_ = 3.0, observation_timeout_ = 30.0,
          neighbour_observation_timeout_ = 5.0, prediction_timeout_ = 10.0,
          beacon_period_ = 0.5;
