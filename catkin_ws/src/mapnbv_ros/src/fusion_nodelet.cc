@@ -80,7 +80,12 @@ class FusionNodelet : public nodelet::Nodelet {
     if (!fusion_->integrate(obs)) return;  // duplicate delivery
     if (own) share_pub_.publish(msg);
     ++updates_;
-    publish(msg->header.stamp);
+    // Each fused state gets its own, increasing stamp (observations can arrive out of stamp
+    // order): cloud, OctoMap and status of one state share it, so consumers can match them.
+    ros::Time stamp = msg->header.stamp;
+    if (stamp <= last_stamp_) stamp = last_stamp_ + ros::Duration(0, 1000);
+    last_stamp_ = stamp;
+    publish(stamp);
   }
 
   void publish(const ros::Time& stamp) {
@@ -125,6 +130,7 @@ class FusionNodelet : public nodelet::Nodelet {
   ros::Subscriber own_sub_, neighbour_sub_;
   std::mutex mutex_;
   std::uint64_t updates_ = 0;
+  ros::Time last_stamp_;
   std::uint32_t rejected_ = 0;
 };
 

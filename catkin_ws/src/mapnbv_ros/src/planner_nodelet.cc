@@ -234,9 +234,12 @@ class PlannerNodelet : public nodelet::Nodelet {
         break;
       }
       points_before = points_now;
-      // The prediction of (at least) this fused cloud.
-      const ros::Time fused_stamp = fused_->header.stamp;
-      if (!waitFor(l, prediction_timeout_, [&] { return predicted_ && predicted_->header.stamp >= fused_stamp; }))
+      // The fused cloud of exactly this fusion state, and its prediction (fusion stamps each
+      // state uniquely; the prediction carries the stamp of the cloud it came from).
+      const ros::Time fused_stamp = fusion_.header.stamp;
+      if (!waitFor(l, prediction_timeout_, [&] {
+            return fused_ && fused_->header.stamp == fused_stamp && predicted_ && predicted_->header.stamp == fused_stamp;
+          }))
         NODELET_WARN("planner %d: no prediction for the fused cloud after %.0f s: planning on the observation", robot_id_,
                      prediction_timeout_);
       // Claims of the lower-ID, still active members for this round.
@@ -276,7 +279,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       }
       // Decide on copies, without holding the lock.
       const auto observed_msg = fused_;
-      const auto predicted_msg = predicted_ && predicted_->header.stamp >= fused_stamp ? predicted_ : fused_;
+      const auto predicted_msg = predicted_ && predicted_->header.stamp == fused_->header.stamp ? predicted_ : fused_;
       const auto octomap_msg = octomap_;
       mapnbv::Transform pose;
       try {
