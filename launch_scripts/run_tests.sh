@@ -9,9 +9,14 @@ here="$(cd "$(dirname "$0")" && pwd)"
 cd "$REPO_ROOT/catkin_ws"
 rm -rf build/test_results
 jobs="${MAPNBV_JOBS:-$(nproc)}"
-# run_tests exits 0 even when tests fail: catkin_test_results is the gate.
-catkin_make run_tests -j"$jobs" -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$REPO_ROOT/.ros_home/run_tests.log" 2>&1 || {
-  tail -50 "$REPO_ROOT/.ros_home/run_tests.log"; echo "run_tests: build of tests failed"; exit 1; }
+log="$REPO_ROOT/.ros_home/run_tests.log"
+# Build the test binaries in parallel, then run the tests one at a time: missions running side
+# by side would compete for the 2 cores and make timing-dependent results (timeouts) flaky.
+catkin_make tests -j"$jobs" -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$log" 2>&1 || {
+  tail -50 "$log"; echo "run_tests: build of tests failed"; exit 1; }
+# run_tests exits 0 even when tests fail: the JUnit results are the gate (summarize_tests.py).
+catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 >> "$log" 2>&1 || {
+  tail -50 "$log"; echo "run_tests: running the tests failed"; exit 1; }
 grep -E "^\[ *(RUN|  OK|  FAILED|  PASSED) |^\[ROSTEST\]|^SUMMARY|^ \* RESULT|^ \* TESTS|^ \* ERRORS|^ \* FAILURES" \
-  "$REPO_ROOT/.ros_home/run_tests.log" | grep -vE "^\[ RUN" | tail -200 || true
+  "$log" | grep -vE "^\[ RUN" | tail -200 || true
 python3 "$here/summarize_tests.py" build/test_results
