@@ -58,7 +58,7 @@ def main(argv=None):
     ap.add_argument("--ckpt", default=None, help="checkpoint for the network column (optional)")
     ap.add_argument("--onnx", default=None, help="exported model for the cv2.dnn column (optional)")
     ap.add_argument("--out", default=None, help="markdown file to write the table to")
-    ap.add_argument("--max-samples", type=int, default=0, help="0 = all")
+    ap.add_argument("--max-samples", type=int, default=0, help="0 = all; else a subset spread evenly over the split")
     ap.add_argument("--output-points", type=int, default=None,
                     help="mirror resampling count (default: the model's output count, else 2048)")
     ap.add_argument("--threads", type=int, default=2)
@@ -69,6 +69,9 @@ def main(argv=None):
 
     ds = ShardDataset(args.data, args.split)
     n = len(ds) if args.max_samples <= 0 else min(len(ds), args.max_samples)
+    # A subset is spread evenly over the split (shards are ordered by class and object), so
+    # every class is represented.
+    order = np.linspace(0, len(ds) - 1, n).round().astype(int).tolist() if n < len(ds) else list(range(n))
     model, ck, net = None, None, None
     num_points = ds.num_partial_points
     m_out = args.output_points or 2048
@@ -91,7 +94,7 @@ def main(argv=None):
     classes = []
     t0 = time.time()
     for s in range(0, n, args.batch_size):
-        idx = list(range(s, min(n, s + args.batch_size)))
+        idx = order[s:min(n, s + args.batch_size)]
         part, gt = ds.get(idx, num_points)
         gt_t, part_t = torch.from_numpy(gt), torch.from_numpy(part)
         classes += [ds.meta_of(i).get("class", "unknown") for i in idx]
@@ -106,7 +109,7 @@ def main(argv=None):
         if net is not None:
             outs = [cv2_run(net, part[j].reshape(1, 1, num_points, 3)).reshape(-1, 3) for j in range(len(idx))]
             per["network (onnx, cv2)"].append(directional_cd_l2(gt_t, torch.from_numpy(np.stack(outs))))
-        print("%d / %d samples, %.1f s" % (idx[-1] + 1, n, time.time() - t0), flush=True)
+        print("%d / %d samples, %.1f s" % (min(n, s + args.batch_size), n, time.time() - t0), flush=True)
     vals = {c: torch.cat(v).numpy() for c, v in per.items()}
     classes = np.array(classes)
 

@@ -11,22 +11,17 @@ import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+from mapnbv_test_utils import free_port, ros_env  # noqa: E402
 BOX = os.path.join(HERE, "..", "sensing_two_robots", "target_box.obj")
 
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 class SimulatorBadInput(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.port = free_port()
-        cls.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % cls.port, ROS_IP="127.0.0.1")
+        cls.env = ros_env(os.environ, cls.port)
         cls.master = subprocess.Popen(["rosmaster", "--core", "-p", str(cls.port)], env=cls.env,
                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         deadline = time.time() + 20

@@ -6,27 +6,21 @@ round). Each run gets its own ROS master on a free port."""
 import csv
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+from mapnbv_test_utils import free_port, ros_env  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def run_mission(out_dir, seed):
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
+    env = ros_env(os.environ, port)
     p = subprocess.run(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "scene:=" + SCENE,
                         "results_dir:=" + out_dir, "seed:=%d" % seed, "num_robots:=2", "motion_mode:=fly"],
                        env=env, capture_output=True, text=True, timeout=300)
