@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Bad input to the simulator node: each case must exit non-zero with a message naming the file
-or key and what was expected. Starts its own ROS master on a free port (no roslaunch)."""
+"""Bad input to the simulator, planner and relay nodes: each case must exit non-zero with a message
+naming the file or key and what was expected. Starts its own ROS master on a free port (no
+roslaunch)."""
 import os
 import shutil
 import socket
@@ -17,7 +18,7 @@ BOX = os.path.join(HERE, "..", "sensing_two_robots", "target_box.obj")
 
 
 
-class SimulatorBadInput(unittest.TestCase):
+class NodesRejectBadInput(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.port = free_port()
@@ -89,6 +90,32 @@ class SimulatorBadInput(unittest.TestCase):
         self.assertNotEqual(code, 0)
         self.assertIn("scene", out)
 
+    def run_node(self, executable, name, *params):
+        p = subprocess.run(["rosrun", "mapnbv_ros", executable, "__name:=" + name] + list(params),
+                           env=self.env, capture_output=True, text=True, timeout=60)
+        return p.returncode, p.stdout + p.stderr
+
+    def test_planner_parameters(self):
+        code, out = self.run_node("planner_node", "planner_typo", "_robot_id:=0", "_tua:=0.9")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("tua", out)
+        self.assertIn("unknown key", out)
+        code, out = self.run_node("planner_node", "planner_no_id")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("robot_id", out)
+        code, out = self.run_node("planner_node", "planner_lambda", "_robot_id:=1", "_planner/lambda:=1.5")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("lambda", out)
+
+    def test_relay_parameters(self):
+        code, out = self.run_node("communication_relay", "relay_loss", "_num_robots:=2", "_loss:=1.5")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("loss", out)
+        code, out = self.run_node("communication_relay", "relay_channel", "_num_robots:=2", "_channels:=[radio]")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("radio", out)
+
+
 if __name__ == "__main__":
     import rosunit
-    rosunit.unitrun("mapnbv_integration_tests", "bad_inputs", SimulatorBadInput, sysargs=sys.argv)
+    rosunit.unitrun("mapnbv_integration_tests", "bad_inputs", NodesRejectBadInput, sysargs=sys.argv)

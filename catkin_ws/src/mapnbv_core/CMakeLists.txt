@@ -73,11 +73,13 @@ target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::O
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
-foreach(tool benchmark_sensing benchmark_planning mesh_info make_completion_data)
+foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
 endforeach()
+target_compile_definitions(mapnbv_benchmark_completion PRIVATE
+  MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
 target_compile_definitions(mapnbv_benchmark_planning PRIVATE
   MAPNBV_DEFAULT_MESH="${CMAKE_CURRENT_SOURCE_DIR}/../mapnbv_objects/meshes/default_airplane.obj")
 

@@ -1,0 +1,64 @@
+// Benchmark (prints figures, asserts nothing): completion-network inference in C++ through
+// OpenCV dnn, the raw network call and the full prediction (normalise + farthest-point sampling
+// + network + denormalise) from a fused cloud of `--observed` points.
+//   mapnbv_benchmark_completion [--model models_onnx/completion.onnx] [--threads 2] [--runs 30]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "mapnbv/completion/network_predictor.h"
+
+using namespace mapnbv;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+  std::string model = MAPNBV_DEFAULT_MODEL;
+  int threads = 2, runs = 30, observed_points = 6000;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--model")) model = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--observed")) observed_points = std::atoi(argv[i + 1]);
+  }
+  try {
+    const auto t_load = Clock::now();
+    CompletionNetwork net(model, 2048, threads);
+    const double load_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_load).count();
+    // A one-sided fused cloud: half of a 20 m ellipsoid.
+    PointCloud observed;
+    for (int i = 0; i < observed_points; ++i) {
+      const double z = 1.0 - 2.0 * (i + 0.5) / observed_points, r = std::sqrt(1.0 - z * z), a = 2.399963 * i;
+      const Eigen::Vector3f p(static_cast<float>(10 * r * std::cos(a)), static_cast<float>(3 * r * std::sin(a)),
+                              static_cast<float>(2 * z + 5));
+      if (p.y() < 0.5f) observed.push_back(p);
+    }
+    std::vector<double> t_net, t_full;
+    const PointCloud sampled(observed.begin(), observed.begin() + std::min<size_t>(observed.size(), 2048));
+    PointCloud input = sampled;
+    input.resize(2048, sampled.back());
+    for (int r = 0; r < runs; ++r) {
+      auto t0 = Clock::now();
+      net.run(input);
+      auto t1 = Clock::now();
+      net.complete(observed);
+      auto t2 = Clock::now();
+      t_net.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      t_full.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    }
+    std::sort(t_net.begin(), t_net.end());
+    std::sort(t_full.begin(), t_full.end());
+    std::printf("model %s: %d -> %d points, loaded and shape-checked in %.0f ms, %d threads, %d runs\n", model.c_str(),
+                net.inputPoints(), net.outputPoints(), load_ms, threads, runs);
+    std::printf("network call            median %6.1f ms   (target <= 80 ms)\n", t_net[t_net.size() / 2]);
+    std::printf("full prediction         median %6.1f ms   (normalise + FPS of %zu points + network + denormalise)\n",
+                t_full[t_full.size() / 2], observed.size());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
