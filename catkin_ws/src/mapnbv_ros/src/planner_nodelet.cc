@@ -237,8 +237,10 @@ class PlannerNodelet : public nodelet::Nodelet {
       // The fused cloud of exactly this fusion state, and its prediction (fusion stamps each
       // state uniquely; the prediction carries the stamp of the cloud it came from).
       const ros::Time fused_stamp = fusion_.header.stamp;
+      const bool need_octomap = config_.distance == "path";
       if (!waitFor(l, prediction_timeout_, [&] {
-            return fused_ && fused_->header.stamp == fused_stamp && predicted_ && predicted_->header.stamp == fused_stamp;
+            return fused_ && fused_->header.stamp == fused_stamp && predicted_ && predicted_->header.stamp == fused_stamp &&
+                   (!need_octomap || (octomap_ && octomap_->header.stamp == fused_stamp));
           }))
         NODELET_WARN("planner %d: no prediction for the fused cloud after %.0f s: planning on the observation", robot_id_,
                      prediction_timeout_);
@@ -314,6 +316,17 @@ class PlannerNodelet : public nodelet::Nodelet {
                                                                                     : "no_feasible_candidate",
                     members, used, missed, points_now, novelty, ok ? &decision : nullptr);
       NODELET_INFO("planner %d round %d: %s", robot_id_, round, ok ? decision.describe().c_str() : "error");
+      // Round barrier: move only once the higher-ID members have decided this round too, so
+      // none of them plans on an observation from our next round (synchronous rounds, as in
+      // the paper; it costs no simulated time, and at most claim_timeout of wall time).
+      std::vector<int> higher;
+      for (int k : members)
+        if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
+      waitFor(l, claim_timeout_, [&] {
+        for (int k : higher)
+          if (newestClaim(k) == claims_.end()) return false;
+        return true;
+      });
       ++round_;
       if (chosen) sendGoal(decision.chosen());
       else capture_pub_.publish(std_msgs::Empty());  // hold: capture again where we are

@@ -106,7 +106,7 @@ void SimulatorRos::start() {
   info.size = sim_->scene().targetSize();
   info.mesh = sim_->config().scene.target.mesh;
   target_info_pub_.publish(info);
-  publishPoses();
+  publishPoses(/*record=*/false);
   for (int i = 0; i < sim_->numRobots(); ++i) publishState(i);
   running_ = true;
   thread_ = std::thread([this] {
@@ -185,9 +185,15 @@ void SimulatorRos::publishClock() {
   clock_pub_.publish(c);
 }
 
-void SimulatorRos::publishPoses() {
+void SimulatorRos::publishPoses(bool record) {
+  // Poses only change when simulated time advances: one transform per robot and stamp (tf2
+  // warns about repeated stamps). The very first publication (before anyone listens) is not
+  // recorded, so the first captures send their transforms again.
   std::vector<geometry_msgs::TransformStamped> tfs;
+  if (tf_stamps_.size() != static_cast<size_t>(sim_->numRobots())) tf_stamps_.assign(sim_->numRobots(), ros::Time());
   for (int i = 0; i < sim_->numRobots(); ++i) {
+    if (record && tf_stamps_[i] == now()) continue;
+    if (record) tf_stamps_[i] = now();
     geometry_msgs::TransformStamped t;
     t.header.frame_id = cfg_.world_frame;
     t.header.stamp = now();
@@ -195,7 +201,7 @@ void SimulatorRos::publishPoses() {
     t.transform = toTransform(sim_->robot(i).pose);
     tfs.push_back(t);
   }
-  tf_.sendTransform(tfs);
+  if (!tfs.empty()) tf_.sendTransform(tfs);
 }
 
 void SimulatorRos::publishState(int id) {

@@ -65,7 +65,7 @@ class SimulatorRos {
   void loop();
   ros::Time now() const;
   void publishClock();
-  void publishPoses();
+  void publishPoses(bool record = true);
   void publishState(int id);
   void captureAndPublish(int id);
   bool toWaypoint(const geometry_msgs::PoseStamped& p, const std::string& what, mapnbv::Waypoint* w) const;
@@ -82,6 +82,7 @@ class SimulatorRos {
   std::deque<Command> commands_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::vector<ros::Time> tf_stamps_;  // last stamp each robot's tf was sent with
 };
 
 }  // namespace mapnbv_ros
