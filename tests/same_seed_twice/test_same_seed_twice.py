@@ -3,32 +3,21 @@
 relay, per-robot perception, prediction and planner nodelets, mission monitor) on a small scene
 must choose the same views in the same rounds (same status, gain and path length per robot and
 round). Each run gets its own ROS master on a free port."""
-import csv
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import free_port, ros_env  # noqa: E402
+from mapnbv_test_utils import run_ros_mission  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 
 
 
 def run_mission(out_dir, seed):
-    port = free_port()
-    env = ros_env(os.environ, port)
-    p = subprocess.run(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "scene:=" + SCENE,
-                        "results_dir:=" + out_dir, "seed:=%d" % seed, "num_robots:=2", "motion_mode:=fly"],
-                       env=env, capture_output=True, text=True, timeout=300)
-    path = os.path.join(out_dir, "metrics.csv")
-    if not os.path.exists(os.path.join(out_dir, "summary.md")):
-        raise AssertionError("mission did not finish:\n" + (p.stdout + p.stderr)[-3000:])
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+    rows = run_ros_mission(out_dir, SCENE, seed)
     # What the planners decided, per robot and round (arrival order of rows may differ).
     return sorted((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"]), round(float(r["path_length"]), 3))
                   for r in rows)
