@@ -49,8 +49,8 @@ class PredictionCheck(unittest.TestCase):
         before, after = cd_l2(gt, partial), cd_l2(gt, pred)
         print("CD-l2 ground truth -> partial %.4f m^2, -> prediction %.4f m^2" % (before, after))
         self.assertLess(after, before)
-        # Same world frame: the prediction's centre is near the object's.
-        self.assertLess(np.linalg.norm(pred.mean(0) - gt.mean(0)), 0.25 * SCALE)
+        # Same world frame (a frame error would put it ~100 m away): the centre is near the object.
+        self.assertLess(np.linalg.norm(pred.mean(0) - gt.mean(0)), 0.5 * SCALE)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 // Prediction nodelet (per robot): fused object cloud -> predicted complete object (paper
 // Algorithm 1, line 6), through the core Predictor chosen by ~type (none | network | ...).
-// Subscribes fused_cloud; publishes predicted_cloud (same stamp as the fused cloud it came from).
+// Subscribes fused_cloud; publishes predicted_cloud (same stamp as the fused cloud it came from)
+// and predicted_union (observation + prediction; the planner combines the two itself).
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/PointCloud2.h>
@@ -25,6 +26,7 @@ class PredictionNodelet : public nodelet::Nodelet {
       throw;
     }
     pub_ = nh.advertise<sensor_msgs::PointCloud2>("predicted_cloud", 2, true);
+    union_pub_ = nh.advertise<sensor_msgs::PointCloud2>("predicted_union", 2, true);
     sub_ = nh.subscribe<sensor_msgs::PointCloud2>("fused_cloud", 2, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       try {
         const mapnbv::PointCloud observed = fromPointCloud2(*m, "fused_cloud");
@@ -32,14 +34,19 @@ class PredictionNodelet : public nodelet::Nodelet {
           NODELET_WARN_THROTTLE(5.0, "prediction: fused cloud is empty; nothing to predict yet");
           return;
         }
-        pub_.publish(toPointCloud2(predictor_->predict(observed), m->header.frame_id, m->header.stamp));
+        mapnbv::PointCloud predicted = predictor_->predict(observed);
+        pub_.publish(toPointCloud2(predicted, m->header.frame_id, m->header.stamp));
+        if (union_pub_.getNumSubscribers() > 0) {  // observation + prediction, e.g. for rviz
+          predicted.insert(predicted.end(), observed.begin(), observed.end());
+          union_pub_.publish(toPointCloud2(predicted, m->header.frame_id, m->header.stamp));
+        }
       } catch (const mapnbv::InputError& e) {
         NODELET_ERROR("prediction: rejected input: %s", e.what());
       }
     });
   }
   std::unique_ptr<mapnbv::Predictor> predictor_;
-  ros::Publisher pub_;
+  ros::Publisher pub_, union_pub_;
   ros::Subscriber sub_;
 };
 
