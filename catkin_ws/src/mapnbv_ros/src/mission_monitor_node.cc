@@ -29,7 +29,6 @@ struct RobotRecord {
   mapnbv_msgs::RobotState state;
   mapnbv::PointCloud fused;
   std::string last_status;
-  std::vector<std::string> views;  // chosen views per round, for the report
 };
 
 class MissionMonitor {

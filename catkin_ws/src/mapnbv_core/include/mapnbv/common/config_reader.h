@@ -56,7 +56,6 @@ class ConfigReader {
   const std::string& where() const { return where_; }
   // Directory of the file this reader came from ("" if none): relative paths resolve against it.
   const std::string& baseDir() const { return base_dir_; }
-  void setBaseDir(const std::string& dir) { base_dir_ = dir; }
   // Resolve a path from this config relative to baseDir().
   std::string resolvePath(const std::string& path) const;
 
