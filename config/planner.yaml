@@ -13,6 +13,7 @@ voxel_size_ratio: 0.01    # gain voxels = ratio * object size (as fusion)
 planner:
   lambda: 0.9             # gain threshold: candidates with >= lambda * max gain (authors' code)
   distance: path          # path: RRT-Connect through the OctoMap | euclidean (free-floating cameras)
+  discard_free_space_predictions: true  # predicted points in known-free space are refuted: no gain
   candidates:
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]

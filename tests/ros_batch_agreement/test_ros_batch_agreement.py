@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The ROS pipeline (simulator, relay, per-robot segmentation/fusion/prediction/planner
 nodelets) and the ROS-free batch evaluator (mapnbv_run_mission) give the same mission for the
-same seed and settings: the same decisions (status and gain per robot and round) and the same
-final reconstruction metrics."""
+same seed and settings: the same decisions (status, gain and the chosen view, by candidate
+index and position, per robot and round) and the same final reconstruction metrics."""
 import csv
 import os
 import shutil
@@ -19,7 +19,13 @@ SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 
 
 def decisions(rows):
-    return sorted((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"])) for r in rows)
+    out = []
+    for r in rows:
+        view = ()
+        if r["status"] == "chosen":  # identical views: same candidate, same place (to 1 cm)
+            view = (int(r["view_index"]),) + tuple(round(float(r[k]), 2) for k in ("view_x", "view_y", "view_z"))
+        out.append((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"])) + view)
+    return sorted(out)
 
 
 class RosBatchAgreement(unittest.TestCase):
@@ -33,7 +39,7 @@ class RosBatchAgreement(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
             with open(out) as f:
                 batch = list(csv.DictReader(f))
-            self.assertTrue(any(r["status"] == "chosen" for r in ros))
+            self.assertGreaterEqual(sum(r["status"] == "chosen" for r in ros), 2)
             self.assertEqual(decisions(ros), decisions(batch))
             # Final team reconstruction: same points seen and CD.
             self.assertEqual(ros[-1]["team_points_seen"], batch[-1]["team_points_seen"])

@@ -44,6 +44,13 @@ set(CORE_SOURCES
   src/planning/visibility.cc
   src/planning/path_planner.cc
   src/planning/nbv_planner.cc
+  src/planning/view_assignment.cc
+  src/planning/frontier.cc
+  src/planning/strategies/team_strategy.cc
+  src/planning/strategies/sequential_greedy.cc
+  src/planning/strategies/centralized_optimal.cc
+  src/planning/strategies/frontier_baseline.cc
+  src/planning/strategies/random_views.cc
   src/metrics/reconstruction_metrics.cc
   src/evaluation/mission_runner.cc
   src/completion/normalization.cc
@@ -74,14 +81,16 @@ target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::O
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
-foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission)
+foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
 endforeach()
-target_compile_definitions(mapnbv_run_mission PRIVATE
-  MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config"
-  MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
+foreach(tool run_mission evaluate)
+  target_compile_definitions(mapnbv_${tool} PRIVATE
+    MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config"
+    MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
+endforeach()
 target_compile_definitions(mapnbv_benchmark_completion PRIVATE
   MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
 target_compile_definitions(mapnbv_benchmark_planning PRIVATE
@@ -89,7 +98,8 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
-  test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner)
+  test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
+  test_view_assignment test_frontier)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

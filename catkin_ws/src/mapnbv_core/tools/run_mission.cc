@@ -1,7 +1,8 @@
-// Batch MAP-NBV mission without ROS (first version of the evaluator; same core code as the
-// nodes), reading the same YAML files as the ROS launch:
+// One batch mission without ROS (the same core code as the nodes; mapnbv_evaluate runs many),
+// reading the same YAML files as the ROS launch:
 //   mapnbv_run_mission --scene config/default_scene.yaml [--config-dir config] [--robots 2]
 //       [--seed 1] [--mode fly|teleport] [--comm-range 0] [--predictor network|principal_symmetry|none]
+//       [--strategy map_nbv|io_ip|centralized_greedy|centralized_optimal|frontier|oracle|random]
 //       [--model models_onnx/completion.onnx] [--out results/batch/metrics.csv]
 // Prints a progress line per robot and round and writes one CSV row per robot per round.
 #include <cstdio>
@@ -15,26 +16,8 @@
 
 using namespace mapnbv;
 
-namespace {
-
-// The node YAML files also hold ROS-only keys (frames, timeouts): read and ignore those.
-void ignoreKeys(ConfigReader& r, std::initializer_list<const char*> keys) {
-  for (const char* k : keys) {
-    std::string s;
-    double d;
-    if (!r.has(k)) continue;
-    try {
-      r.get(k, &d);
-    } catch (const InputError&) {
-      r.get(k, &s);
-    }
-  }
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out;
+  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy;
   int robots = -1, seed = -1;
   double range = 0.0;
   for (int i = 1; i < argc; ++i) {
@@ -53,6 +36,7 @@ int main(int argc, char** argv) {
     else if (a == "--mode") mode = next();
     else if (a == "--comm-range") range = std::atof(next().c_str());
     else if (a == "--predictor") predictor = next();
+    else if (a == "--strategy") strategy = next();
     else if (a == "--model") model = next();
     else if (a == "--out") out = next();
     else {
@@ -62,8 +46,7 @@ int main(int argc, char** argv) {
   }
   if (scene.empty()) scene = config_dir + "/default_scene.yaml";
   try {
-    MissionConfig mc;
-    mc.sim = SimulatorConfig::fromFile(scene);
+    MissionConfig mc = MissionConfig::fromConfigDir(scene, config_dir);
     if (robots > 0) mc.sim.num_robots = robots;
     if (seed >= 0) mc.sim.seed = static_cast<std::uint64_t>(seed);
     if (!mode.empty()) {
@@ -71,47 +54,20 @@ int main(int argc, char** argv) {
       mc.sim.motion_mode = mode;
     }
     mc.comm_range = range;
-    {
-      ConfigReader r = ConfigReader::fromFile(config_dir + "/segmentation.yaml");
-      ignoreKeys(r, {"world_frame", "mask_is_target", "tf_timeout"});
-      mc.segmentation = SegmentationConfig::fromConfig(r);
-    }
-    {
-      ConfigReader r = ConfigReader::fromFile(config_dir + "/fusion.yaml");
-      ignoreKeys(r, {"world_frame", "octomap_every"});
-      mc.fusion = FusionConfig::fromConfig(r);
-      mc.fusion.object_size = 0.0;  // from the scene
-      r.rejectUnknownKeys();
-    }
-    {
-      ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml");
-      mc.predictor = PredictorConfig::fromConfig(r);
-      r.rejectUnknownKeys();
-      if (!predictor.empty()) mc.predictor.type = predictor;
-      mc.predictor.model_path = model;
-    }
-    {
-      ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml");
-      ignoreKeys(r, {"world_frame", "claim_timeout", "neighbour_timeout", "observation_timeout",
-                     "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "voxel_size_ratio",
-                     "results_dir"});
-      r.get("tau", &mc.stopping.tau);
-      r.get("max_iterations", &mc.stopping.max_iterations);
-      ConfigReader p = r.child("planner");
-      mc.planner = NbvPlannerConfig::fromConfig(p);
-      p.rejectUnknownKeys();
-      r.rejectUnknownKeys();
-    }
-    std::printf("mission: %s, %d robots, %s mode, seed %llu, predictor %s, comm range %s\n", scene.c_str(),
+    if (!predictor.empty()) mc.strategy.predictor.type = predictor;
+    mc.strategy.predictor.model_path = model;
+    if (!strategy.empty()) mc.strategy.type = strategy;
+    std::printf("mission: %s, %d robots, %s mode, seed %llu, strategy %s, predictor %s, comm range %s\n", scene.c_str(),
                 mc.sim.num_robots, mc.sim.motion_mode.c_str(), static_cast<unsigned long long>(mc.sim.seed),
-                mc.predictor.type.c_str(), range > 0 ? std::to_string(range).c_str() : "unlimited");
+                mc.strategy.type.c_str(), mc.strategy.predictor.type.c_str(),
+                range > 0 ? std::to_string(range).c_str() : "unlimited");
     MissionRunner runner(mc);
     std::ofstream csv;
     if (!out.empty()) {
       std::filesystem::create_directories(std::filesystem::absolute(out).parent_path());
       csv.open(out);
       csv << "robot_id,round,status,robot_points_seen,team_points_seen,cd_l2,cd_mean,cd_l2_normalized,coverage,"
-             "distance_flown,planning_ms,gain,max_gain,view_index,subgraph_size\n";
+             "distance_flown,planning_ms,gain,max_gain,view_index,subgraph_size,view_x,view_y,view_z\n";
     }
     const auto records = runner.run([&](const RoundRecord& r) {
       std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %5.0f ms\n",
@@ -122,7 +78,7 @@ int main(int argc, char** argv) {
         csv << r.robot << "," << r.round << "," << r.status << "," << r.robot_points << "," << r.team.points_seen << ","
             << r.team.cd_l2 << "," << r.team.cd_mean << "," << r.team.cd_l2_normalized << "," << r.team.coverage << ","
             << r.distance_flown << "," << r.planning_ms << "," << r.gain << "," << r.max_gain << "," << r.view_index
-            << "," << r.subgraph_size << "\n";
+            << "," << r.subgraph_size << "," << r.view.x() << "," << r.view.y() << "," << r.view.z() << "\n";
     });
     if (!out.empty()) writePly(std::filesystem::path(out).replace_extension(".ply").string(), runner.teamCloud());
     const auto& last = records.back().team;

@@ -10,6 +10,8 @@ uint32 points_seen           # |S_t| of the fused object cloud
 float64 novelty              # |S_{t-1}| / |S_t|
 uint32 gain
 uint32 max_gain
+int32 view_index                # chosen candidate view (-1: none)
+geometry_msgs/Point view     # its position, world frame
 float64 path_length          # metres to the chosen view
 float64 planning_ms          # wall milliseconds of the decision
 uint32 candidates

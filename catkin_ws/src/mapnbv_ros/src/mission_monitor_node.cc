@@ -52,7 +52,7 @@ class MissionMonitor {
     csv_.open(results_dir_ + "/metrics.csv");
     csv_ << "robot_id,round,status,sim_time,wall_time,robot_points_seen,team_points_seen,cd_l2,cd_mean,"
             "cd_l2_normalized,coverage,distance_flown,team_distance_flown,planning_ms,path_length,gain,max_gain,"
-            "subgraph_size,claims_missed,novelty,relay_bytes_sent\n";
+            "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z\n";
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
@@ -135,7 +135,8 @@ class MissionMonitor {
          << std::setprecision(8) << last_.cd_l2 << "," << last_.cd_mean << "," << last_.cd_l2_normalized << ","
          << last_.coverage << "," << r.state.distance_flown << "," << team_distance << "," << s.planning_ms << ","
          << s.path_length << "," << s.gain << "," << s.max_gain << "," << s.subgraph.size() << ","
-         << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "\n";
+         << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "," << s.view_index << ","
+         << s.view.x << "," << s.view.y << "," << s.view.z << "\n";
     csv_.flush();
     rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
     std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,

@@ -384,6 +384,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.claims_missed = missed;
     s.points_seen = static_cast<std::uint32_t>(points);
     s.novelty = novelty;
+    s.view_index = -1;
     if (d) {
       s.max_gain = static_cast<std::uint32_t>(d->max_gain);
       s.planning_ms = d->planning_ms;
@@ -392,6 +393,10 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (d->status == mapnbv::NbvDecision::Status::kChosen) {
         s.gain = static_cast<std::uint32_t>(d->chosen().gain);
         s.path_length = d->chosen().distance;
+        s.view_index = d->index;
+        s.view.x = d->chosen().view.position.x();
+        s.view.y = d->chosen().view.position.y();
+        s.view.z = d->chosen().view.position.z();
       }
     }
     status_pub_.publish(s);

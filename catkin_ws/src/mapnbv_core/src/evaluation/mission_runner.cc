@@ -12,26 +12,102 @@ FusionConfig withObjectSize(FusionConfig f, double size) {
   if (!(f.object_size > 0.0)) f.object_size = size;
   return f;
 }
+
+// The node YAML files also hold ROS-only keys (frames, timeouts): read and ignore those.
+void ignoreKeys(ConfigReader& r, std::initializer_list<const char*> keys) {
+  for (const char* k : keys) {
+    if (!r.has(k)) continue;
+    std::string s;
+    double d;
+    try {
+      r.get(k, &d);
+    } catch (const InputError&) {
+      r.get(k, &s);
+    }
+  }
+}
 }  // namespace
+
+MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const std::string& config_dir) {
+  MissionConfig mc;
+  mc.sim = SimulatorConfig::fromFile(scene_yaml);
+  {
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/segmentation.yaml");
+    ignoreKeys(r, {"world_frame", "mask_is_target", "tf_timeout"});
+    mc.segmentation = SegmentationConfig::fromConfig(r);
+  }
+  {
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/fusion.yaml");
+    ignoreKeys(r, {"world_frame", "octomap_every"});
+    mc.fusion = FusionConfig::fromConfig(r);
+    mc.fusion.object_size = 0.0;  // from the scene
+    r.rejectUnknownKeys();
+  }
+  {
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml");
+    mc.strategy.predictor = PredictorConfig::fromConfig(r);
+    r.rejectUnknownKeys();
+  }
+  {
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml");
+    ignoreKeys(r, {"world_frame", "claim_timeout", "neighbour_timeout", "observation_timeout",
+                   "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "voxel_size_ratio",
+                   "results_dir"});
+    r.get("tau", &mc.stopping.tau);
+    r.get("max_iterations", &mc.stopping.max_iterations);
+    ConfigReader p = r.child("planner");
+    mc.strategy.planner = NbvPlannerConfig::fromConfig(p);
+    p.rejectUnknownKeys();
+    r.rejectUnknownKeys();
+  }
+  return mc;
+}
+
+std::size_t observationBytes(const Observation& obs) {
+  constexpr std::size_t kHeader = 64, kCloudHeader = 96;  // std_msgs/Header, PointCloud2 fields
+  return kHeader + 3 * kCloudHeader +
+         12 * (obs.object_points.size() + obs.scene_points.size() + obs.free_ray_ends.size());
+}
+
+std::size_t claimBytes(std::size_t voxels) { return 120 + 8 * voxels; }
 
 MissionRunner::MissionRunner(const MissionConfig& config)
     : config_(config), sim_(config.sim), camera_(CameraModel::fromConfig(config.sim.camera)) {
   const FusionConfig fc = withObjectSize(config.fusion, sim_.scene().targetSize());
   for (int i = 0; i < sim_.numRobots(); ++i) fusion_.emplace_back(fc);
+  bytes_sent_.assign(sim_.numRobots(), 0);
   voxel_size_ = fc.effectiveVoxelSize();
-  predictor_ = Predictor::create(config.predictor);
-  NbvPlannerConfig pc = config.planner;
-  pc.voxel_size = voxel_size_;
-  pc.visibility.point_spacing = voxel_size_;
-  pc.camera = config.sim.camera;
-  pc.camera_pitch = config.sim.camera_pitch;
-  planner_ = std::make_unique<NbvPlanner>(pc);
+  TeamStrategyConfig sc = config.strategy;
+  sc.planner.voxel_size = voxel_size_;
+  sc.planner.visibility.point_spacing = voxel_size_;
+  sc.planner.camera = config.sim.camera;
+  sc.planner.camera_pitch = config.sim.camera_pitch;
+  sc.seed = config.sim.seed;
+  strategy_ = TeamStrategy::create(sc);
+}
+
+std::vector<std::vector<int>> MissionRunner::groups() const {
+  const int n = sim_.numRobots();
+  std::vector<std::vector<int>> out;
+  switch (strategy_->sharing()) {
+    case ObservationSharing::kSubgraph: {
+      std::vector<Eigen::Vector3d> positions;
+      for (int i = 0; i < n; ++i) positions.push_back(sim_.robot(i).pose.translation());
+      return communicationSubgraphs(positions, config_.comm_range);
+    }
+    case ObservationSharing::kNone:
+      for (int i = 0; i < n; ++i) out.push_back({i});
+      return out;
+    case ObservationSharing::kCentral:
+      out.emplace_back();
+      for (int i = 0; i < n; ++i) out.back().push_back(i);
+      return out;
+  }
+  return out;
 }
 
 void MissionRunner::captureAndShare(const std::vector<int>& robots) {
-  std::vector<Eigen::Vector3d> positions;
-  for (int i = 0; i < sim_.numRobots(); ++i) positions.push_back(sim_.robot(i).pose.translation());
-  const auto groups = communicationSubgraphs(positions, config_.comm_range);
+  const auto group_of = groups();
   for (int id : robots) {
     const Capture c = sim_.capture(id);
     const SegmentedFrame f = segmentDepth(camera_, c.depth, &c.labels, c.T_world_camera, config_.segmentation);
@@ -43,9 +119,11 @@ void MissionRunner::captureAndShare(const std::vector<int>& robots) {
     obs.object_points = f.object_points;
     obs.scene_points = f.scene_points;
     obs.free_ray_ends = f.free_rays_end;
-    for (const auto& g : groups)
-      if (std::find(g.begin(), g.end(), id) != g.end())
+    for (const auto& g : group_of)
+      if (std::find(g.begin(), g.end(), id) != g.end()) {
         for (int member : g) fusion_[member].integrate(obs);
+        if (g.size() > 1) bytes_sent_[id] += observationBytes(obs);  // broadcast once
+      }
   }
 }
 
@@ -62,6 +140,17 @@ ReconstructionMetrics MissionRunner::scoreTeam() const {
                                 config_.coverage_threshold_ratio * size);
 }
 
+namespace {
+const char* statusName(NbvDecision::Status s) {
+  switch (s) {
+    case NbvDecision::Status::kChosen: return "chosen";
+    case NbvDecision::Status::kNoGain: return "no_gain";
+    case NbvDecision::Status::kNoFeasibleCandidate: return "no_feasible_candidate";
+  }
+  return "?";
+}
+}  // namespace
+
 std::vector<RoundRecord> MissionRunner::run(const std::function<void(const RoundRecord&)>& progress) {
   std::vector<RoundRecord> records;
   const int n = sim_.numRobots();
@@ -71,55 +160,56 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
   std::vector<bool> stopped(n, false);
   std::vector<std::size_t> points_before(n, 0);
   for (int round = 0; std::count(stopped.begin(), stopped.end(), false) > 0; ++round) {
-    std::vector<Eigen::Vector3d> positions;
-    for (int i = 0; i < n; ++i) positions.push_back(sim_.robot(i).pose.translation());
-    const auto groups = communicationSubgraphs(positions, config_.comm_range);
+    const std::size_t first_of_round = records.size();
     std::vector<int> moving;
-    for (const auto& g : groups) {
-      std::vector<Claim> claims;  // of the lower IDs of this subgraph, this round
-      for (int id : g) {          // ascending ids: sequential greedy assignment
+    for (const auto& g : groups()) {
+      TeamRoundInput input;
+      input.round = round;
+      input.ground_truth = &sim_.scene().groundTruth();
+      for (int id : g) {  // ascending ids: the sequential greedy order
         if (stopped[id]) continue;
-        RoundRecord rec;
-        rec.robot = id;
-        rec.round = round;
-        rec.subgraph_size = static_cast<int>(g.size());
         const std::size_t now = fusion_[id].pointsSeen();
-        rec.robot_points = now;
         if (round > 0 && config_.stopping.shouldStop(points_before[id], now, round)) {
           stopped[id] = true;
+          RoundRecord rec;
+          rec.robot = id;
+          rec.round = round;
+          rec.subgraph_size = static_cast<int>(g.size());
+          rec.robot_points = now;
           rec.status = "stopped";
-        } else {
-          points_before[id] = now;
-          const PointCloud observed = fusion_[id].objectCloud().points();
-          const PointCloud predicted = predictor_->predict(observed);
-          const NbvDecision d = planner_->decide(sim_.robot(id).pose, observed, predicted, &fusion_[id].occupancy(), claims);
-          rec.planning_ms = d.planning_ms;
-          rec.max_gain = d.max_gain;
-          if (d.status == NbvDecision::Status::kChosen) {
-            const CandidateEvaluation& e = d.chosen();
-            rec.status = "chosen";
-            rec.gain = e.gain;
-            rec.view_index = d.index;
-            rec.view = e.view.position;
-            Claim c;
-            c.robot_id = id;
-            c.round = round;
-            c.view = e.view;
-            c.voxels = e.new_voxels;
-            claims.push_back(std::move(c));
-            std::vector<Waypoint> path;
-            const auto& w = e.path.waypoints;
-            // As the planner nodelet: face along the flight, the view's yaw at the end.
-            for (size_t k = 1; k < w.size(); ++k)
-              path.push_back(Waypoint{w[k], k + 1 == w.size() ? e.view.yaw : yawFacing(w[k - 1], w[k])});
-            if (path.empty()) path.push_back({e.view.position, e.view.yaw});
-            sim_.followPath(id, path);
-          } else {
-            rec.status = d.status == NbvDecision::Status::kNoGain ? "no_gain" : "no_feasible_candidate";
-          }
-          moving.push_back(id);  // every active robot captures this round (holding: in place)
+          records.push_back(rec);
+          continue;
         }
-        rec.distance_flown = sim_.robot(id).distance_flown;
+        points_before[id] = now;
+        input.robots.push_back(RobotInput{id, sim_.robot(id).pose, &fusion_[id]});
+      }
+      if (input.robots.empty()) continue;
+      const TeamRoundResult result = strategy_->decideRound(input);
+      for (const RobotPlan& p : result.plans) {
+        RoundRecord rec;
+        rec.robot = p.robot;
+        rec.round = round;
+        rec.subgraph_size = static_cast<int>(g.size());
+        rec.robot_points = fusion_[p.robot].pointsSeen();
+        rec.status = statusName(p.status);
+        rec.planning_ms = p.planning_ms;
+        rec.assignment_ms = result.decision_ms;
+        rec.assignment_optimal = result.optimal;
+        rec.max_gain = p.max_gain;
+        if (p.claimed_voxels > 0) bytes_sent_[p.robot] += claimBytes(p.claimed_voxels);
+        if (p.chosen()) {
+          rec.gain = p.gain;
+          rec.view_index = p.view_index;
+          rec.view = p.view.position;
+          std::vector<Waypoint> path;
+          const auto& w = p.path.waypoints;
+          // As the planner nodelet: face along the flight, the view's yaw at the end.
+          for (size_t k = 1; k < w.size(); ++k)
+            path.push_back(Waypoint{w[k], k + 1 == w.size() ? p.view.yaw : yawFacing(w[k - 1], w[k])});
+          if (path.empty()) path.push_back({p.view.position, p.view.yaw});
+          sim_.followPath(p.robot, path);
+        }
+        moving.push_back(p.robot);  // every active robot captures this round (holding: in place)
         records.push_back(rec);
       }
     }
@@ -133,10 +223,13 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
     }
     if (!moving.empty()) captureAndShare(moving);
     const ReconstructionMetrics team = scoreTeam();
+    std::stable_sort(records.begin() + first_of_round, records.end(),
+                     [](const RoundRecord& a, const RoundRecord& b) { return a.robot < b.robot; });
     for (auto& r : records)
       if (r.round == round) {
         r.team = team;
         r.distance_flown = sim_.robot(r.robot).distance_flown;
+        r.bytes_sent = bytes_sent_[r.robot];
         if (progress) progress(r);
       }
   }

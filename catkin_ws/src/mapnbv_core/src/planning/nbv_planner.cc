@@ -23,6 +23,7 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   r.get("camera_pitch_deg", &pitch_deg);
   c.camera_pitch = pitch_deg * M_PI / 180.0;
   r.get("threads", &c.threads);
+  r.get("discard_free_space_predictions", &c.discard_free_space_predictions);
   ConfigReader cand = r.child("candidates");
   c.candidates = CandidateViewConfig::fromConfig(cand);
   cand.rejectUnknownKeys();
@@ -65,8 +66,16 @@ NbvPlanner::NbvPlanner(const NbvPlannerConfig& config)
 Transform NbvPlanner::cameraPose(const CandidateView& v) const { return v.pose() * T_base_camera_; }
 
 std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<CandidateView>& views,
-                                                           const PointCloud& observed, const PointCloud& predicted,
-                                                           const std::vector<Claim>& claims) const {
+                                                           const PointCloud& observed, const PointCloud& predicted_in,
+                                                           const std::vector<Claim>& claims,
+                                                           const SceneOccupancy* occupancy) const {
+  PointCloud kept;
+  if (occupancy && config_.discard_free_space_predictions) {
+    kept.reserve(predicted_in.size());
+    for (const auto& p : predicted_in)
+      if (occupancy->query(p.cast<double>()) != Occupancy::kFree) kept.push_back(p);
+  }
+  const PointCloud& predicted = occupancy && config_.discard_free_space_predictions ? kept : predicted_in;
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
   std::unordered_set<VoxelKey, VoxelKeyHash> claimed;
@@ -104,7 +113,7 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
   const auto t0 = std::chrono::steady_clock::now();
   NbvDecision d;
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates);
-  d.candidates = evaluateGains(views, observed, predicted, lower_id_claims);
+  d.candidates = evaluateGains(views, observed, predicted, lower_id_claims, occupancy);
   const Eigen::Vector3d here = current_pose.translation();
   for (auto& c : d.candidates) c.straight_line = (c.view.position - here).norm();
 

@@ -93,11 +93,43 @@ PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBo
   bounds_.min().z() = std::max(bounds_.min().z(), config.ground_height + config.min_height);
   if (bounds_.max().z() <= bounds_.min().z()) bounds_.max().z() = bounds_.min().z() + config.bounds_margin;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  // OMPL seeds its generators from one global seed, settable once: fixed, so the same mission
-  // plans the same paths (the seed must be set before OMPL creates any generator).
+  // OMPL seeds its generators from one global seed, settable once. Each query also reseeds its
+  // own generators (below), so this only fixes what OMPL creates internally.
   static std::once_flag seeded;
   std::call_once(seeded, [] { ompl::RNG::setSeed(20230901); });
 }
+
+namespace {
+// Seed of one query from its start and goal (to the millimetre): a path then depends only on
+// the query and the map, not on how many queries the process made before. The ROS nodes (one
+// process per robot) and the batch evaluator (one process per team) plan the same paths.
+std::uint_fast32_t querySeed(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the quantised coordinates
+  for (const Eigen::Vector3d* p : {&start, &goal})
+    for (int i = 0; i < 3; ++i) {
+      const auto q = static_cast<std::int64_t>(std::llround((*p)[i] * 1000.0));
+      for (int b = 0; b < 8; ++b) {
+        h ^= static_cast<std::uint64_t>(q >> (8 * b)) & 0xffu;
+        h *= 1099511628211ULL;
+      }
+    }
+  return static_cast<std::uint_fast32_t>((h ^ (h >> 32)) & 0x7fffffffu) + 1u;
+}
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+}  // namespace
 
 bool PathPlanner::isFree(const Eigen::Vector3d& p) const {
   if (!p.allFinite() || !bounds_.contains(p)) return false;
@@ -140,6 +172,9 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
     b.setHigh(i, bounds_.max()[i]);
   }
   space->setBounds(b);
+  const std::uint_fast32_t seed = querySeed(start, goal);
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(sp, seed); });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([this](const ob::State* s) {
     const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -169,7 +204,7 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   });
   if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-  og::PathSimplifier simplifier(si);
+  SeededSimplifier simplifier(si, seed + 1);
   simplifier.reduceVertices(*path, config_.simplify_iterations);
   simplifier.shortcutPath(*path, config_.simplify_iterations);
   PlannedPath out;

@@ -1,11 +1,14 @@
 #pragma once
-// ROS-free MAP-NBV mission in one process (first version of the batch evaluator): the same core
+// ROS-free multi-robot mission in one process (the batch evaluator's unit of work): the same core
 // pieces as the ROS nodes (Simulator, segmentation, ObservationFusion, Predictor, NbvPlanner,
 // StoppingRule, communication subgraphs), run in synchronous rounds:
-//   capture -> share observations inside the subgraphs (by range at capture time) -> fuse ->
-//   per subgraph, robots in ID order: novelty check, predict, decide with the lower IDs' claims
-//   -> fly (or teleport) -> next round.
-// Evaluation only reads the simulator's ground truth to score each round.
+//   capture -> share observations as the team strategy says (inside subgraphs by range at
+//   capture time, nobody, or a central server) -> fuse -> per decision group (subgraph, single
+//   robot, or the whole team): novelty check, then the strategy decides the group's views ->
+//   fly (or teleport) -> next round.
+// With strategy map_nbv this is the ROS pipeline's mission (tests/ros_batch_agreement).
+// Evaluation only reads the simulator's ground truth to score each round (and the oracle's
+// prediction).
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,8 +16,8 @@
 #include "mapnbv/completion/predictor.h"
 #include "mapnbv/mapping/observation_fusion.h"
 #include "mapnbv/metrics/reconstruction_metrics.h"
-#include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/novelty.h"
+#include "mapnbv/planning/team_strategy.h"
 #include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv/sim/simulator.h"
 
@@ -24,12 +27,20 @@ struct MissionConfig {
   SimulatorConfig sim;
   SegmentationConfig segmentation;
   FusionConfig fusion;          // object_size is taken from the scene when <= 0
-  PredictorConfig predictor;
-  NbvPlannerConfig planner;     // voxel_size follows fusion's; camera follows the simulator's
+  TeamStrategyConfig strategy;  // planner: voxel_size follows fusion's, camera the simulator's
   StoppingRule stopping;
   double comm_range = 0.0;      // metres; <= 0: everyone in one subgraph
   double coverage_threshold_ratio = 0.02;
+
+  // The ROS nodes' YAML files in `config_dir` (segmentation, fusion, prediction, planner; their
+  // ROS-only keys are read and ignored) plus the simulator YAML `scene_yaml`. Strategy: map_nbv.
+  static MissionConfig fromConfigDir(const std::string& scene_yaml, const std::string& config_dir);
 };
+
+// Approximate radio payload of the messages (ROS serialisation of mapnbv_msgs), for the
+// bytes-sent accounting: 12 bytes a point, 8 a claimed voxel, plus headers.
+std::size_t observationBytes(const Observation& obs);
+std::size_t claimBytes(std::size_t voxels);
 
 struct RoundRecord {
   int robot = 0;
@@ -38,7 +49,10 @@ struct RoundRecord {
   std::size_t robot_points = 0; // |S| of the robot's fused cloud
   ReconstructionMetrics team;   // union of all robots' fused clouds vs ground truth
   double distance_flown = 0.0;  // this robot, metres
-  double planning_ms = 0.0;
+  double planning_ms = 0.0;     // this robot's decision
+  double assignment_ms = 0.0;   // its decision group's, this round (sequential: the sum)
+  bool assignment_optimal = true;
+  std::size_t bytes_sent = 0;   // this robot, cumulative: observations and claims it broadcast
   std::size_t gain = 0, max_gain = 0;
   int view_index = -1;
   Eigen::Vector3d view = Eigen::Vector3d::Zero();
@@ -52,17 +66,20 @@ class MissionRunner {
   std::vector<RoundRecord> run(const std::function<void(const RoundRecord&)>& progress = {});
   const Simulator& simulator() const { return sim_; }
   PointCloud teamCloud() const;
+  const ObservationFusion& fusion(int robot) const { return fusion_.at(robot); }
+  const TeamStrategy& strategy() const { return *strategy_; }
 
  private:
   void captureAndShare(const std::vector<int>& robots);
+  std::vector<std::vector<int>> groups() const;  // who shares / decides together now
   ReconstructionMetrics scoreTeam() const;
 
   MissionConfig config_;
   Simulator sim_;
   CameraModel camera_;
   std::vector<ObservationFusion> fusion_;
-  std::unique_ptr<Predictor> predictor_;
-  std::unique_ptr<NbvPlanner> planner_;
+  std::unique_ptr<TeamStrategy> strategy_;
+  std::vector<std::size_t> bytes_sent_;
   double voxel_size_ = 0.2;
 };
 

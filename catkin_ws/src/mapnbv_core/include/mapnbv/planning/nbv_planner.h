@@ -46,8 +46,13 @@ struct NbvPlannerConfig {
   double lambda = 0.9;         // information gain threshold (authors' code: 0.9)
   std::string distance = "path";  // path (RRT-Connect through the OctoMap) | euclidean
   int threads = 0;             // 0 = OpenMP default
+  // Predicted points in space the (fused) OctoMap knows to be free are refuted by observation:
+  // they neither count as gain nor occlude. Without this, a wrong prediction keeps a view that
+  // was just captured attractive and the robot stays where it is.
+  bool discard_free_space_predictions = true;
 
-  // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads and the sub-maps
+  // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads,
+  // discard_free_space_predictions and the sub-maps
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
 };
@@ -85,9 +90,11 @@ class NbvPlanner {
   NbvDecision decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
                      const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
 
-  // The gain part alone (also used by the centralized strategies).
+  // The gain part alone (also used by the centralized strategies). With `occupancy`, predicted
+  // points in known-free space are discarded first (discard_free_space_predictions).
   std::vector<CandidateEvaluation> evaluateGains(const std::vector<CandidateView>& views, const PointCloud& observed,
-                                                 const PointCloud& predicted, const std::vector<Claim>& claims) const;
+                                                 const PointCloud& predicted, const std::vector<Claim>& claims,
+                                                 const SceneOccupancy* occupancy = nullptr) const;
   const NbvPlannerConfig& config() const { return config_; }
   Transform cameraPose(const CandidateView& v) const;
 

@@ -1,0 +1,62 @@
+// Random views (lower bound): each robot flies to a random reachable view of the paper's
+// candidate rings around what it has observed (no prediction, no gain), avoiding the views
+// lower IDs took this round. Seeded: the same mission seed gives the same views.
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/common/registry.h"
+#include "strategy_common.h"
+
+namespace mapnbv {
+namespace {
+
+class RandomViewStrategy : public TeamStrategy {
+ public:
+  explicit RandomViewStrategy(const TeamStrategyConfig& c) : TeamStrategy(c), rng_(c.seed * 7919 + 17) {}
+
+  ObservationSharing sharing() const override { return ObservationSharing::kSubgraph; }
+
+  TeamRoundResult decideRound(const TeamRoundInput& in) override {
+    TeamRoundResult out;
+    std::vector<Eigen::Vector3d> taken;
+    for (const RobotInput& r : in.robots) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const PointCloud observed = r.fusion->objectCloud().points();
+      if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
+      const std::vector<CandidateView> views = generateCandidateViews(observed, config_.planner.candidates);
+      std::vector<int> order(views.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), rng_);
+      RobotPlan p;
+      p.robot = r.id;
+      p.status = NbvDecision::Status::kNoFeasibleCandidate;
+      strategies::Reachability reach(config_.planner, r.fusion->occupancy(), strategies::boundingBox(observed));
+      for (int k : order) {
+        const bool is_taken = std::any_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) {
+          return (t - views[k].position).norm() < 1e-6;
+        });
+        if (is_taken) continue;
+        const auto path = reach.plan(r.pose.translation(), views[k].position);
+        if (!path) continue;
+        strategies::setChosen(&p, views[k], k, *path);
+        taken.push_back(views[k].position);
+        break;
+      }
+      p.planning_ms = strategies::msSince(t0);
+      out.decision_ms += p.planning_ms;
+      out.plans.push_back(std::move(p));
+    }
+    return out;
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+}  // namespace
+
+MAPNBV_REGISTER(TeamStrategy, RandomViewStrategy, "random");
+
+}  // namespace mapnbv

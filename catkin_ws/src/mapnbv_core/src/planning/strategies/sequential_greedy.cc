@@ -1,0 +1,115 @@
+// Strategies built on the MAP-NBV planner (NbvPlanner): each robot of a group, in ascending ID
+// order, predicts the object from what it knows and takes the nearest view among those with
+// gain >= lambda * max gain, not counting what the lower IDs claimed this round. They differ in
+// who shares observations, where the prediction comes from, and whether claims are counted.
+#include <chrono>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/common/registry.h"
+#include "strategy_common.h"
+
+namespace mapnbv {
+namespace {
+
+class SequentialGreedyStrategy : public TeamStrategy {
+ public:
+  explicit SequentialGreedyStrategy(const TeamStrategyConfig& c) : TeamStrategy(c), planner_(c.planner) {}
+
+  TeamRoundResult decideRound(const TeamRoundInput& in) override {
+    TeamRoundResult out;
+    std::vector<Claim> claims;  // of the lower IDs of this group, this round
+    const PointCloud* shared_prediction = nullptr;
+    PointCloud central;
+    for (const RobotInput& r : in.robots) {
+      const PointCloud observed = r.fusion->objectCloud().points();
+      if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
+      PointCloud own;
+      const PointCloud* predicted;
+      if (predictOncePerGroup() && shared_prediction) {
+        predicted = shared_prediction;  // central server: one prediction of the one fused cloud
+      } else {
+        own = prediction(observed, in);
+        if (predictOncePerGroup()) {
+          central = std::move(own);
+          shared_prediction = &central;
+          predicted = shared_prediction;
+        } else {
+          predicted = &own;
+        }
+      }
+      const NbvDecision d = planner_.decide(r.pose, observed, *predicted, &r.fusion->occupancy(), claims);
+      RobotPlan p = planFromDecision(r.id, d);
+      if (p.chosen() && in.robots.size() > 1) {
+        const CandidateEvaluation& e = d.chosen();
+        Claim c;
+        c.robot_id = r.id;
+        c.round = in.round;
+        c.view = e.view;
+        c.voxels = e.new_voxels;
+        p.claimed_voxels = c.voxels.size();
+        claims.push_back(std::move(c));
+      }
+      out.decision_ms += p.planning_ms;
+      out.plans.push_back(std::move(p));
+    }
+    return out;
+  }
+
+ protected:
+  virtual PointCloud prediction(const PointCloud& observed, const TeamRoundInput&) const {
+    if (!predictor_) predictor_ = Predictor::create(config_.predictor);  // lazily: the oracle needs none
+    return predictor_->predict(observed);
+  }
+  virtual bool predictOncePerGroup() const { return false; }
+
+  NbvPlanner planner_;
+  mutable std::unique_ptr<Predictor> predictor_;
+};
+
+// CO(d)-CP(d)-Greedy: the MAP-NBV planner as the ROS nodes run it.
+class MapNbvStrategy : public SequentialGreedyStrategy {
+ public:
+  using SequentialGreedyStrategy::SequentialGreedyStrategy;
+  ObservationSharing sharing() const override { return ObservationSharing::kSubgraph; }
+};
+
+// IO-IP: every robot alone (groups of one), so neither observations nor claims are shared.
+class IndependentStrategy : public SequentialGreedyStrategy {
+ public:
+  using SequentialGreedyStrategy::SequentialGreedyStrategy;
+  ObservationSharing sharing() const override { return ObservationSharing::kNone; }
+};
+
+// CO(c)-CP(c)-Greedy: a server fuses everything, predicts once, assigns robots greedily by ID.
+class CentralizedGreedyStrategy : public SequentialGreedyStrategy {
+ public:
+  using SequentialGreedyStrategy::SequentialGreedyStrategy;
+  ObservationSharing sharing() const override { return ObservationSharing::kCentral; }
+
+ protected:
+  bool predictOncePerGroup() const override { return true; }
+};
+
+// MAP-NBV with a perfect prediction: the ground truth (evaluation only; an upper bound on what
+// a better completion network could give).
+class OracleStrategy : public SequentialGreedyStrategy {
+ public:
+  using SequentialGreedyStrategy::SequentialGreedyStrategy;
+  ObservationSharing sharing() const override { return ObservationSharing::kSubgraph; }
+
+ protected:
+  PointCloud prediction(const PointCloud&, const TeamRoundInput& in) const override {
+    if (!in.ground_truth || in.ground_truth->empty())
+      throw InputError("oracle strategy", "needs the simulator's ground truth (evaluation only)");
+    return *in.ground_truth;
+  }
+};
+
+}  // namespace
+
+MAPNBV_REGISTER(TeamStrategy, MapNbvStrategy, "map_nbv");
+MAPNBV_REGISTER(TeamStrategy, IndependentStrategy, "io_ip");
+MAPNBV_REGISTER(TeamStrategy, CentralizedGreedyStrategy, "centralized_greedy");
+MAPNBV_REGISTER(TeamStrategy, OracleStrategy, "oracle");
+
+}  // namespace mapnbv

@@ -1,0 +1,35 @@
+#pragma once
+// Pieces shared by the team strategies (internal to src/planning/strategies).
+#include <chrono>
+#include <optional>
+
+#include "mapnbv/planning/team_strategy.h"
+
+namespace mapnbv {
+namespace strategies {
+
+inline double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Eigen::AlignedBox3d boundingBox(const PointCloud& cloud);
+
+// Control effort of one view as NbvPlanner measures it: an RRT-Connect path through the robot's
+// OctoMap (distance: path) or the straight line (distance: euclidean). nullopt: unreachable.
+class Reachability {
+ public:
+  Reachability(const NbvPlannerConfig& config, const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& object_box);
+  std::optional<PlannedPath> plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
+  int queries() const { return queries_; }
+
+ private:
+  bool use_paths_;
+  std::unique_ptr<PathPlanner> planner_;
+  mutable int queries_ = 0;
+};
+
+// Fills a plan for a reachable chosen view.
+void setChosen(RobotPlan* plan, const CandidateView& view, int index, const PlannedPath& path);
+
+}  // namespace strategies
+}  // namespace mapnbv

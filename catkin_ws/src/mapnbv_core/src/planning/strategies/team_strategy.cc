@@ -1,0 +1,71 @@
+#include "mapnbv/planning/team_strategy.h"
+
+#include "mapnbv/common/registry.h"
+#include "strategy_common.h"
+
+namespace mapnbv {
+
+void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
+  r.require("type", &type);
+  r.get("assignment_time_budget", &assignment_time_budget);
+  ConfigReader f = r.child("frontier");
+  frontier = FrontierConfig::fromConfig(f);
+  f.rejectUnknownKeys();
+  const auto known = TeamStrategy::types();
+  r.checkOneOf("type", type, known);
+}
+
+std::unique_ptr<TeamStrategy> TeamStrategy::create(const TeamStrategyConfig& config) {
+  return Registry<TeamStrategy>::create(config.type, config, "strategy.type");
+}
+
+std::vector<std::string> TeamStrategy::types() { return Registry<TeamStrategy>::types(); }
+
+RobotPlan planFromDecision(int robot, const NbvDecision& d) {
+  RobotPlan p;
+  p.robot = robot;
+  p.status = d.status;
+  p.max_gain = d.max_gain;
+  p.planning_ms = d.planning_ms;
+  if (d.status == NbvDecision::Status::kChosen) {
+    const CandidateEvaluation& e = d.chosen();
+    p.view = e.view;
+    p.path = e.path;
+    p.view_index = d.index;
+    p.gain = e.gain;
+  }
+  return p;
+}
+
+namespace strategies {
+
+Eigen::AlignedBox3d boundingBox(const PointCloud& cloud) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : cloud) box.extend(p.cast<double>());
+  return box;
+}
+
+Reachability::Reachability(const NbvPlannerConfig& config, const SceneOccupancy& occupancy,
+                           const Eigen::AlignedBox3d& object_box)
+    : use_paths_(config.distance == "path") {
+  if (use_paths_) planner_ = std::make_unique<PathPlanner>(occupancy, object_box, config.path);
+}
+
+std::optional<PlannedPath> Reachability::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {
+  ++queries_;
+  if (use_paths_) return planner_->plan(start, goal);
+  PlannedPath p;
+  p.waypoints = {start, goal};
+  p.length = (goal - start).norm();
+  return p;
+}
+
+void setChosen(RobotPlan* plan, const CandidateView& view, int index, const PlannedPath& path) {
+  plan->status = NbvDecision::Status::kChosen;
+  plan->view = view;
+  plan->view_index = index;
+  plan->path = path;
+}
+
+}  // namespace strategies
+}  // namespace mapnbv

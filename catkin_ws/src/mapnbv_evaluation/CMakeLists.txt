@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.10)
+project(mapnbv_evaluation)
+
+# Pure Python package: make_report.py turns a benchmark results folder (rounds.csv, runs.csv,
+# optional experiment.yaml, written by the C++ batch evaluator) into REPORT.md plus figures/.
+find_package(catkin REQUIRED)
+catkin_package()
+
+catkin_install_python(PROGRAMS
+  scripts/make_report.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Plain unittest suite (numpy + matplotlib, no nose / pytest needed); it writes its own JUnit XML.
+  find_program(MAPNBV_EVALUATION_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT MAPNBV_EVALUATION_PYTHON3)
+    set(MAPNBV_EVALUATION_PYTHON3 /usr/bin/python3)
+  endif()
+  catkin_run_tests_target(pyunit test_make_report pyunit-test_make_report.xml
+    COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_make_report.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_make_report.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -1,0 +1,487 @@
+#!/usr/bin/python3
+"""Unit tests for scripts/make_report.py on a small synthetic results folder.
+
+Run:  /usr/bin/python3 -m unittest discover -s test       (from the package directory)
+      /usr/bin/python3 test/test_make_report.py [--xml RESULT.xml]
+With --xml the suite writes a JUnit XML result (used by catkin run_tests) and exits
+non-zero on failure.
+"""
+
+import contextlib
+import csv
+import io
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+import xml.etree.ElementTree as ET
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "scripts", "make_report.py")
+sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+
+import make_report as mr  # noqa: E402
+
+PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+
+# --------------------------------------------------------------------------------------
+# Synthetic results folder with known numbers
+# --------------------------------------------------------------------------------------
+
+OBJECTS = [("plane_a", "airplane"), ("rocket_b", "rocket")]
+STRATEGIES = ["map_nbv", "frontier", "io_ip", "centralized_optimal"]
+TEAM_SIZES = [2, 4]
+
+# final points seen: Table I at 2 robots 1200 vs 1000 -> 20.00 %, 550 vs 500 -> 10.00 %
+# (mean 15.00 %); at 4 robots 1500 vs 1000 -> 50.00 %, 600 vs 500 -> 20.00 % (mean 35.00 %)
+POINTS = {
+    (2, "map_nbv"): [1200, 550], (2, "frontier"): [1000, 500],
+    (2, "io_ip"): [900, 450], (2, "centralized_optimal"): [1250, 560],
+    (4, "map_nbv"): [1500, 600], (4, "frontier"): [1000, 500],
+    (4, "io_ip"): [1100, 520], (4, "centralized_optimal"): [1520, 610],
+}
+# final CD-l2: map_nbv mean 0.010, io_ip mean 0.0125 -> 20.00 % lower; optimal mean 0.0095
+CD = {
+    "map_nbv": [0.008, 0.012], "frontier": [0.02, 0.03], "io_ip": [0.0125, 0.0125],
+    "centralized_optimal": [0.009, 0.010],
+}
+# assignment ms per round: ratio of means at 4 robots = 100 / 20 = 5.00x (mean of the
+# per-object ratios would be 6), at 2 robots 25 / 10 = 2.50x
+ASSIGN = {
+    (2, "map_nbv"): [10, 10], (2, "centralized_optimal"): [25, 25],
+    (4, "map_nbv"): [10, 30], (4, "centralized_optimal"): [80, 120],
+    (2, "frontier"): [1, 1], (4, "frontier"): [2, 2], (2, "io_ip"): [3, 3], (4, "io_ip"): [5, 5],
+}
+N_ROUNDS = {"map_nbv": 4, "frontier": 2, "io_ip": 3, "centralized_optimal": 4}  # incl. stop row
+
+EXPERIMENT_YAML = "name: synthetic\nstrategies: [map_nbv, frontier, io_ip, centralized_optimal]\n"
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([r[c] if c in r else "" for c in header])
+
+
+def synthetic_rows(strategies=STRATEGIES, team_sizes=TEAM_SIZES, seed=1):
+    rounds, runs = [], []
+    for t in team_sizes:
+        for s in strategies:
+            for oi, (obj, cls) in enumerate(OBJECTS):
+                pts, cd = POINTS[(t, s)][oi], CD[s][oi]
+                cov = 0.9 if s != "frontier" else 0.7
+                R = N_ROUNDS[s]
+                ams = ASSIGN[(t, s)][oi]
+                base = {"object": obj, "class": cls, "source": "procedural", "strategy": s,
+                        "team_size": t, "seed": seed}
+                for rd in range(R):
+                    frac = (rd + 1) / R
+                    for rid in range(t):
+                        stop = rd == R - 1
+                        r = dict(base, robot_id=rid, round=rd,
+                                 status="stopped" if stop else "chosen",
+                                 robot_points_seen=int(pts * frac / t) + rid,
+                                 team_points_seen=int(pts * frac),
+                                 cd_l2=cd * (R - rd), coverage=cov * frac,
+                                 distance_flown=10.0 * rd, planning_ms=ams / t,
+                                 assignment_ms=ams, bytes_sent=1000 * (rd + 1),
+                                 gain="" if stop else 0.5, view_index="" if stop else rd,
+                                 subgraph_size=t)
+                        rounds.append(r)
+                runs.append(dict(base, rounds=R, team_points_seen=pts, cd_l2=cd, coverage=cov,
+                                 distance_flown_total=10.0 * (R - 1) * t,
+                                 distance_flown_max=10.0 * (R - 1), planning_ms_mean=ams / t,
+                                 assignment_ms_mean=ams,
+                                 assignment_optimal=1 if s == "centralized_optimal" else "",
+                                 bytes_sent_total=1000 * R * t, wall_s=1.5))
+    return rounds, runs
+
+
+def make_results(folder, strategies=STRATEGIES, team_sizes=TEAM_SIZES, experiment=True):
+    os.makedirs(folder, exist_ok=True)
+    rounds, runs = synthetic_rows(strategies, team_sizes)
+    write_csv(os.path.join(folder, "rounds.csv"), list(mr.ROUNDS_COLUMNS), rounds)
+    write_csv(os.path.join(folder, "runs.csv"), list(mr.RUNS_COLUMNS), runs)
+    if experiment:
+        with open(os.path.join(folder, "experiment.yaml"), "w") as f:
+            f.write(EXPERIMENT_YAML)
+    return folder
+
+
+def run_main(argv):
+    """mr.main(argv) with stdout / stderr captured: (rc, stdout, stderr)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = mr.main(argv)
+    return rc, out.getvalue(), err.getvalue()
+
+
+def png_info(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        return None
+    w, h = struct.unpack(">II", head[16:24])
+    return w, h, os.path.getsize(path)
+
+
+def round_row(obj, strategy, team_size, seed, rd, value, robot_id=0):
+    """A minimal typed rounds row for the aggregation functions."""
+    return {"object": obj, "class": "c", "source": "s", "strategy": strategy,
+            "team_size": team_size, "seed": seed, "robot_id": robot_id, "round": rd,
+            "cd_l2": value, "coverage": value}
+
+
+# --------------------------------------------------------------------------------------
+# Tests
+# --------------------------------------------------------------------------------------
+
+
+class TestAggregation(unittest.TestCase):
+    def test_forward_fill(self):
+        a = mr.forward_fill({0: 5.0, 1: 3.0}, 3)
+        self.assertEqual(a.tolist(), [5.0, 3.0, 3.0, 3.0])
+        a = mr.forward_fill({0: 1.0, 2: 2.0, 3: float("nan")}, 4)   # gap and NaN keep last
+        self.assertEqual(a.tolist(), [1.0, 1.0, 2.0, 2.0, 2.0])
+        a = mr.forward_fill({2: 7.0}, 3)                             # nothing before the first
+        self.assertTrue(math.isnan(a[0]) and math.isnan(a[1]))
+        self.assertEqual(a[2:].tolist(), [7.0, 7.0])
+
+    def test_team_curves_stopped_mission_keeps_value(self):
+        rows = []
+        # frontier on object A stops at round 1 (value 0.05); map_nbv on A runs to round 3
+        for rd, v in enumerate([0.2, 0.05]):
+            rows += [round_row("A", "frontier", 2, 1, rd, v, rid) for rid in range(2)]
+        for rd, v in enumerate([0.3, 0.2, 0.1, 0.04]):
+            rows += [round_row("A", "map_nbv", 2, 1, rd, v, rid) for rid in range(2)]
+        rows.append(round_row("A", "map_nbv", 4, 1, 9, 1.0))   # other team size: ignored
+        x, per = mr.team_curves(rows, "cd_l2", 2)
+        self.assertEqual(x.tolist(), [0, 1, 2, 3])
+        self.assertAlmostEqual(per["frontier"]["mean"][3], 0.05)
+        self.assertAlmostEqual(per["frontier"]["mean"][2], 0.05)
+        self.assertAlmostEqual(per["map_nbv"]["mean"][3], 0.04)
+        self.assertIsNone(mr.team_curves(rows, "cd_l2", 6))
+
+    def test_team_curves_seeds_then_objects(self):
+        rows = [round_row("A", "map_nbv", 2, 1, 0, 1.0), round_row("A", "map_nbv", 2, 2, 0, 3.0),
+                round_row("B", "map_nbv", 2, 1, 0, 10.0)]
+        _, per = mr.team_curves(rows, "coverage", 2)
+        c = per["map_nbv"]
+        self.assertEqual(c["n_objects"], 2)
+        self.assertAlmostEqual(c["mean"][0], 6.0)      # mean(2, 10), not mean(1, 3, 10)
+        self.assertAlmostEqual(c["p25"][0], 4.0)
+        self.assertAlmostEqual(c["p75"][0], 8.0)
+
+    def test_strategy_order_and_colours(self):
+        names = {"random", "zeta", "frontier", "map_nbv", "alpha", "io_ip"}
+        order = mr.order_strategies(names)
+        self.assertEqual(order, ["map_nbv", "io_ip", "frontier", "random", "alpha", "zeta"])
+        cols = {mr.strategy_colour(s, names) for s in names}
+        self.assertEqual(len(cols), len(names))
+        self.assertEqual(mr.strategy_colour("map_nbv"), mr.STRATEGY_COLOURS["map_nbv"])
+
+    def test_verdicts(self):
+        self.assertEqual(mr.verdict_target(19.0, 19.41, 3), "matches")
+        self.assertEqual(mr.verdict_target(15.0, 19.41, 3), "falls short")
+        self.assertEqual(mr.verdict_target(30.0, 19.41, 3), "exceeds")
+        self.assertEqual(mr.verdict_target(float("nan"), 19.41, 3), "not measured")
+        self.assertEqual(mr.verdict_range(20.0, 17, 22, 3), "matches")
+        self.assertEqual(mr.verdict_factor(5.0, 2.0, 1.5), "exceeds")
+        self.assertEqual(mr.verdict_factor(1.0, 2.0, 1.5), "falls short")
+
+
+class TestReport(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="mapnbv_report_test_")
+        cls.folder = make_results(os.path.join(cls.tmp, "full"))
+        cls.rep = mr.make_report(cls.folder, command="mapnbv_batch --synthetic")
+        with open(os.path.join(cls.folder, "REPORT.md")) as f:
+            cls.text = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def table_row(self, first_cells):
+        """The report's table line that starts with these cells."""
+        prefix = "| " + " | ".join(first_cells) + " |"
+        hits = [l for l in self.text.splitlines() if l.startswith(prefix)]
+        self.assertTrue(hits, "no table row starting with %r" % prefix)
+        return hits[0]
+
+    def test_sections_present(self):
+        for h in ("## 1. Summary", "## 2. Points seen", "## 3. Reconstruction vs iteration",
+                  "## 4. Runtime", "## 5. Distance flown", "## 6. Side by side with the paper",
+                  "## 7. Reproduce"):
+            self.assertIn(h, self.text)
+        self.assertNotIn("Analysis", self.text)
+        self.assertNotIn("Skipped", self.text)
+        self.assertIn("mapnbv_batch --synthetic", self.text)
+        self.assertIn("<details><summary>experiment.yaml</summary>", self.text)
+        self.assertIn("name: synthetic", self.text)
+
+    def test_table1_rows_and_mean(self):
+        self.assertIn("| airplane | plane_a | **1200** | 1000 | 20.00% |", self.text)
+        self.assertIn("| rocket | rocket_b | **550** | 500 | 10.00% |", self.text)
+        self.assertIn("| **Mean** | (2 objects) | 875 | 750 | **15.00%** |", self.text)
+        self.assertIn("| airplane | plane_a | **1500** | 1000 | 50.00% |", self.text)
+        self.assertIn("**35.00%**", self.text)
+        self.assertIn("Mean improvement at 2 robots: **15.00%**", self.text)
+        self.assertIn("improvement of the mean points seen: 16.67%", self.text)
+        rows, only = mr.table1(self.rep.res, 2)
+        self.assertEqual([round(r["improvement"], 6) for r in rows], [20.0, 10.0])
+        self.assertEqual(only, [])
+
+    def test_summary_table(self):
+        row = self.table_row(["`map_nbv`", "2"])
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        self.assertEqual(cells[2], "875")          # mean points seen
+        self.assertEqual(cells[3], "0.01")         # mean CD-l2
+        self.assertEqual(cells[5], "4.00")         # rounds
+        self.assertEqual(cells[8:], ["2", "2"])    # runs, objects
+
+    def test_runtime_ratio(self):
+        self.assertAlmostEqual(mr.runtime_ratio(self.rep.res, 4), 5.0)   # ratio of means
+        self.assertAlmostEqual(mr.runtime_ratio(self.rep.res, 2), 2.5)
+        self.assertTrue(math.isnan(mr.runtime_ratio(self.rep.res, 6)))
+        row = self.table_row(["**optimal / map_nbv**"])
+        self.assertIn("**2.50x**", row)
+        self.assertIn("**5.00x**", row)
+        self.assertIn("4 robots: 2 of 2 runs", self.text)
+
+    def test_headline_verdicts(self):
+        a = self.table_row(["(a)"])
+        self.assertIn("+15.00%", a)
+        self.assertTrue(a.endswith("| falls short |"), a)
+        b2 = self.table_row(["(b) 2 robots"])
+        self.assertIn("20.00%", b2)
+        self.assertTrue(b2.endswith("| matches |"), b2)
+        self.assertTrue(self.table_row(["(b) 6 robots"]).endswith("| not measured |"))
+        c4 = self.table_row(["(c) 4 robots"])
+        self.assertIn("5.00x", c4)
+        self.assertTrue(c4.endswith("| exceeds |"), c4)
+        self.assertTrue(self.table_row(["(c) 6 robots"]).endswith("| not measured |"))
+        d2 = self.table_row(["(d) 2 robots"])   # (0.010 - 0.0095) / 0.0095 = +5.26 %
+        self.assertIn("+5.26%", d2)
+        self.assertTrue(d2.endswith("| matches |"), d2)
+        e2 = self.table_row(["(e) 2 robots"])
+        self.assertIn("not measured", e2)
+        self.assertIn("centralized_greedy", e2)
+
+    def test_curve_table_forward_filled(self):
+        # frontier stops after round 1 (cd = 2 * CD at round 0, 1 * CD at round 1): later
+        # iterations keep the mean final value 0.025
+        row = self.table_row(["`frontier`", "0.05", "0.025"])
+        self.assertTrue(row.endswith("| 0.025 | 0.025 |"), row)
+
+    def test_figures_are_valid_pngs(self):
+        links = re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", self.text)
+        self.assertGreaterEqual(len(links), 7)
+        names = {os.path.basename(l) for l in links}
+        for n in ("summary.png", "table1_points_seen.png", "fig6_cd_l2.png",
+                  "fig6_coverage.png", "runtime.png", "distance.png", "headline.png"):
+            self.assertIn(n, names)
+        for l in links:
+            p = os.path.join(self.folder, l)
+            self.assertTrue(os.path.isfile(p), p)
+            info = png_info(p)
+            self.assertIsNotNone(info, "%s is not a PNG" % p)
+            w, h, size = info
+            self.assertGreater(size, 10 * 1024, p)
+            self.assertGreaterEqual(w, 600, p)
+            self.assertGreaterEqual(h, 400, p)
+        w, h, _ = png_info(os.path.join(self.folder, "figures", "fig6_cd_l2.png"))
+        self.assertEqual(h, 500)                  # 2 team sizes: 2/3 of 1400 x 500
+        self.assertAlmostEqual(w, 933, delta=2)
+
+    def test_missing_strategy_is_skipped(self):
+        folder = make_results(os.path.join(self.tmp, "nofrontier"),
+                              strategies=["map_nbv", "io_ip", "centralized_optimal"],
+                              team_sizes=[4], experiment=False)
+        rc, out, err = run_main([folder])
+        self.assertEqual(rc, 0, err)
+        with open(os.path.join(folder, "REPORT.md")) as f:
+            text = f.read()
+        self.assertIn("*Skipped: strategy `frontier` not in the results", text)
+        self.assertIn("skipped Table I", out)
+        self.assertIn("not measured (no 2-robot `map_nbv`/`frontier` runs)", text)
+        self.assertIn("No `experiment.yaml`", text)
+        self.assertIn("| (c) 4 robots |", text)
+        self.assertIn("5.00x", text)
+
+    def test_subprocess_with_notes_and_out(self):
+        notes = os.path.join(self.tmp, "NOTES.md")
+        with open(notes, "w") as f:
+            f.write("Our objects are procedural, hence the smaller gap.\n")
+        out = os.path.join(self.tmp, "elsewhere", "R.md")
+        p = subprocess.run([PYTHON, SCRIPT, self.folder, "--out", out, "--notes", notes,
+                            "--title", "Synthetic check", "--command", "run_all.sh --seeds 1"],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(out) as f:
+            text = f.read()
+        self.assertTrue(text.startswith("# Synthetic check\n"))
+        self.assertIn("## 7. Analysis\n\nOur objects are procedural, hence the smaller gap.", text)
+        self.assertIn("## 8. Reproduce", text)
+        self.assertIn("run_all.sh --seeds 1", text)
+        # figure links are relative to the report's folder
+        for l in re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", text):
+            self.assertTrue(os.path.isfile(os.path.join(os.path.dirname(out), l)), l)
+
+
+class TestBadInput(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="mapnbv_report_bad_")
+        self.folder = os.path.join(self.tmp, "r")
+        rounds, runs = synthetic_rows(["map_nbv"], [2])
+        os.makedirs(self.folder)
+        self.rounds, self.runs = rounds, runs
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def write(self, rounds_header=None, runs_header=None):
+        write_csv(os.path.join(self.folder, "rounds.csv"),
+                  rounds_header or list(mr.ROUNDS_COLUMNS), self.rounds)
+        write_csv(os.path.join(self.folder, "runs.csv"),
+                  runs_header or list(mr.RUNS_COLUMNS), self.runs)
+
+    def test_missing_column_exit_2_subprocess(self):
+        self.write(runs_header=[c for c in mr.RUNS_COLUMNS if c != "cd_l2"])
+        p = subprocess.run([PYTHON, SCRIPT, self.folder], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("runs.csv", p.stderr)
+        self.assertIn("missing column 'cd_l2'", p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.folder, "REPORT.md")))
+
+    def test_non_numeric_cell(self):
+        self.rounds[2]["coverage"] = "abc"     # data row 3 -> line 4
+        self.write()
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("rounds.csv: line 4, column 'coverage': 'abc' is not a number", err)
+
+    def test_non_integer_and_empty(self):
+        self.runs[0]["team_size"] = "2.5"
+        self.write()
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("runs.csv: line 2, column 'team_size': '2.5' is not an integer", err)
+        self.runs[0]["team_size"] = 2
+        self.rounds[0]["cd_l2"] = ""
+        self.write()
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("line 2, column 'cd_l2': empty value", err)
+
+    def test_missing_file_and_ragged_row(self):
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("rounds.csv: file not found", err)
+        self.write()
+        with open(os.path.join(self.folder, "runs.csv"), "a") as f:
+            f.write("x,y\n")
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("runs.csv: line %d has 2 fields" % (len(self.runs) + 2), err)
+
+    def test_header_only(self):
+        self.rounds = []
+        self.write()
+        rc, _, err = run_main([self.folder])
+        self.assertEqual(rc, 2)
+        self.assertIn("rounds.csv: no data rows", err)
+
+
+# --------------------------------------------------------------------------------------
+# JUnit XML output for catkin run_tests
+# --------------------------------------------------------------------------------------
+
+
+class _XmlResult(unittest.TextTestResult):
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.cases = []
+        self._t0 = None
+
+    def startTest(self, test):
+        self._t0 = time.time()
+        super().startTest(test)
+
+    def _add(self, test, kind=None, text=""):
+        self.cases.append((test, kind, text, time.time() - (self._t0 or time.time())))
+
+    def addSuccess(self, test):
+        super().addSuccess(test)
+        self._add(test)
+
+    def addFailure(self, test, err):
+        super().addFailure(test, err)
+        self._add(test, "failure", self._exc_info_to_string(err, test))
+
+    def addError(self, test, err):
+        super().addError(test, err)
+        self._add(test, "error", self._exc_info_to_string(err, test))
+
+    def addSkip(self, test, reason):
+        super().addSkip(test, reason)
+        self._add(test, "skipped", reason)
+
+    def addSubTest(self, test, subtest, err):
+        super().addSubTest(test, subtest, err)
+        if err is not None:
+            kind = "failure" if issubclass(err[0], test.failureException) else "error"
+            self._add(subtest, kind, self._exc_info_to_string(err, test))
+
+
+def write_junit(path, result, suite_name="mapnbv_evaluation.test_make_report", total_time=0.0):
+    ts = ET.Element("testsuite", name=suite_name, tests=str(len(result.cases)),
+                    failures=str(sum(1 for c in result.cases if c[1] == "failure")),
+                    errors=str(sum(1 for c in result.cases if c[1] == "error")),
+                    skipped=str(sum(1 for c in result.cases if c[1] == "skipped")),
+                    time="%.3f" % total_time)
+    for test, kind, text, dt in result.cases:
+        tid = test.id()
+        if tid.startswith("__main__."):
+            tid = "test_make_report." + tid[len("__main__."):]
+        cls, _, name = tid.rpartition(".")
+        if " " in tid and not cls:  # subtests: "module.Class.test (params)"
+            cls, name = tid, tid
+        tc = ET.SubElement(ts, "testcase", classname=cls, name=name, time="%.3f" % dt)
+        if kind in ("failure", "error"):
+            msg = text.strip().splitlines()[-1][:200] if text else kind
+            el = ET.SubElement(tc, kind, message=msg)
+            el.text = text
+        elif kind == "skipped":
+            ET.SubElement(tc, "skipped", message=text)
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    ET.ElementTree(ts).write(path, encoding="utf-8", xml_declaration=True)
+
+
+def run_with_xml(path):
+    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
+    runner = unittest.TextTestRunner(resultclass=_XmlResult, verbosity=2)
+    t0 = time.time()
+    result = runner.run(suite)
+    write_junit(path, result, total_time=time.time() - t0)
+    return 0 if result.wasSuccessful() else 1
+
+
+if __name__ == "__main__":
+    if "--xml" in sys.argv:
+        i = sys.argv.index("--xml")
+        if i + 1 >= len(sys.argv):
+            sys.exit("--xml needs a file name")
+        sys.exit(run_with_xml(sys.argv[i + 1]))
+    unittest.main()

@@ -1,0 +1,40 @@
+# Standard benchmark (issue 5): the developer object set, every team strategy, teams of 2, 4
+# and 6, one seed. Run it with launch_scripts/benchmark.sh (about an hour on 2 cores); results
+# and REPORT.md go to results/benchmark. Relative paths resolve against this file.
+#   mapnbv_evaluate --experiment config/benchmark.yaml [--jobs 2] [--strategies map_nbv,frontier]
+#       [--team-sizes 2] [--objects ~/my_meshes --up-axis y --size 30]
+title: "MAP-NBV benchmark: developer object set (procedural + FlightGear)"
+scene: default_scene.yaml     # camera, ground, team start, motion, ground truth; target per object
+config_dir: .                 # the nodes' YAML (segmentation, fusion, prediction, planner)
+model: ../models_onnx/completion.onnx
+output: ../results/benchmark
+jobs: 2                       # missions at a time (each a process)
+motion_mode: fly              # the AirSim setup: path lengths through the OctoMap
+comm_range: 0.0               # metres; 0: everyone in range (the paper's Section V setup)
+objects:
+  # Two objects of each of the paper's five classes from each source (20 objects, as Table I).
+  - manifest: ../data/procedural/manifest.yaml   # generate_objects.py --per-class 40 --seed 1
+    source: procedural
+    per_class: 2
+    size: 20.0                # longest side scaled to 20 m
+  - manifest: ../data/flightgear/manifest.yaml   # fetch_flightgear.py
+    source: flightgear
+    per_class: 2
+    size: 20.0
+strategies:
+  - type: map_nbv             # CO(d)-CP(d)-Greedy
+  - type: io_ip               # IO-IP
+  - type: centralized_greedy  # CO(c)-CP(c)-Greedy
+  - type: centralized_optimal # CO(c)-CP(c)-Optimal
+    assignment_time_budget: 60.0
+  - type: frontier            # multi-agent frontier baseline
+    frontier:
+      region_margin: 2.0
+      sphere_radius_factor: 1.5
+      azimuth_step_deg: 30.0
+      elevations_deg: [-15.0, 0.0, 15.0]
+      ray_subsample: 16
+  - type: oracle              # ground truth as the prediction (upper bound)
+  - type: random              # random reachable views (lower bound)
+team_sizes: [2, 4, 6]
+seeds: [1]
