@@ -1,5 +1,5 @@
 # Standard benchmark (issue 5): the developer object set, every team strategy, teams of 2, 4
-# and 6, one seed. Run it with launch_scripts/benchmark.sh (about an hour on 2 cores); results
+# and 6, one seed. Run it with launch_scripts/benchmark.sh (about 50 minutes on 2 cores); results
 # and REPORT.md go to results/benchmark. Relative paths resolve against this file.
 #   mapnbv_evaluate --experiment config/benchmark.yaml [--jobs 2] [--strategies map_nbv,frontier]
 #       [--team-sizes 2] [--objects ~/my_meshes --up-axis y --size 30]
@@ -12,7 +12,8 @@ jobs: 2                       # missions at a time (each a process)
 motion_mode: fly              # the AirSim setup: path lengths through the OctoMap
 comm_range: 0.0               # metres; 0: everyone in range (the paper's Section V setup)
 objects:
-  # Two objects of each of the paper's five classes from each source (20 objects, as Table I).
+  # Two objects of each of the paper's five classes from each source: 20 objects, as Table I
+  # (--per-class 1: 10 objects in half the time).
   - manifest: ../data/procedural/manifest.yaml   # generate_objects.py --per-class 40 --seed 1
     source: procedural
     per_class: 2

@@ -17,4 +17,37 @@ export ROS_IP=127.0.0.1
 # roslaunch starts a master on that port and ends when the (required) mission node ends.
 roslaunch -p "$port" mapnbv_ros main_job.launch results_dir:="$out" "$@" 2>&1 | tee "$out/log.txt"
 [ -f "$out/summary.md" ] || { echo "main_job: mission did not finish (see $out/log.txt)"; exit 1; }
+
+# Screenshots: the same mission (same seed and settings) through the batch runner, which makes
+# the same decisions as the ROS pipeline (tests/ros_batch_agreement), saving its trace; then
+# rendered offline (OSMesa, no display) and added to the report.
+args=(--out "$out/batch/metrics.csv" --trace "$out/trace")
+for a in "$@"; do
+  case "$a" in
+    num_robots:=*) args+=(--robots "${a#*:=}") ;;
+    seed:=*) args+=(--seed "${a#*:=}") ;;
+    motion_mode:=*) args+=(--mode "${a#*:=}") ;;
+    comm_range:=*) args+=(--comm-range "${a#*:=}") ;;
+    scene:=*) args+=(--scene "${a#*:=}") ;;
+  esac
+done
+bin="$REPO_ROOT/catkin_ws/devel/lib"
+mkdir -p "$out/batch" "$out/screens"
+"$bin/mapnbv_core/mapnbv_run_mission" "${args[@]}" > "$out/batch/log.txt" 2>&1 || {
+  echo "main_job: the batch trace run failed (see $out/batch/log.txt)"; exit 1; }
+"$bin/mapnbv_viz/mapnbv_render_trace" "$out/trace" --out "$out/screens" --views iso,top --rounds 0,1,last \
+  --title "main job" > "$out/screens/log.txt" 2>&1 || {
+  echo "main_job: rendering failed (see $out/screens/log.txt)"; exit 1; }
+{
+  echo
+  echo "## Screenshots"
+  echo
+  echo "Rendered offline from the trace of the same mission (batch runner, same seed: it makes the"
+  echo "same decisions as the ROS pipeline). Observations coloured by robot, the prediction in grey,"
+  echo "candidate views coloured by information gain (grey: unreachable), chosen views bold."
+  echo
+  echo "![iteration strip](screens/strip_iso.png)"
+  echo
+  echo "![flight paths from above](screens/paths_top.png)"
+} >> "$out/summary.md"
 echo "main_job: report in $out/summary.md"

@@ -11,7 +11,7 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.dirname(os.path.realpath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 REPORT = os.path.join(REPO, "catkin_ws", "src", "mapnbv_evaluation", "scripts", "make_report.py")
 

@@ -53,6 +53,7 @@ set(CORE_SOURCES
   src/planning/strategies/random_views.cc
   src/metrics/reconstruction_metrics.cc
   src/evaluation/mission_runner.cc
+  src/evaluation/mission_trace.cc
   src/completion/normalization.cc
   src/completion/point_sampling.cc
   src/completion/npy_io.cc
@@ -81,7 +82,8 @@ target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::O
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
-foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate)
+foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate
+    benchmark_assignment)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
@@ -93,6 +95,8 @@ foreach(tool run_mission evaluate)
 endforeach()
 target_compile_definitions(mapnbv_benchmark_completion PRIVATE
   MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
+target_compile_definitions(mapnbv_benchmark_assignment PRIVATE
+  MAPNBV_DEFAULT_MESH="${CMAKE_CURRENT_SOURCE_DIR}/../mapnbv_objects/meshes/default_airplane.obj")
 target_compile_definitions(mapnbv_benchmark_planning PRIVATE
   MAPNBV_DEFAULT_MESH="${CMAKE_CURRENT_SOURCE_DIR}/../mapnbv_objects/meshes/default_airplane.obj")
 

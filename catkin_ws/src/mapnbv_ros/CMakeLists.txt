@@ -6,19 +6,20 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros sensor_msgs geometry_msgs
-  nav_msgs std_msgs rosgraph_msgs mapnbv_msgs mapnbv_core)
+  nav_msgs std_msgs rosgraph_msgs visualization_msgs mapnbv_msgs mapnbv_core)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mapnbv_ros
-  CATKIN_DEPENDS roscpp nodelet message_filters tf2_ros sensor_msgs geometry_msgs nav_msgs mapnbv_msgs mapnbv_core
+  CATKIN_DEPENDS roscpp nodelet message_filters tf2_ros sensor_msgs geometry_msgs nav_msgs visualization_msgs mapnbv_msgs
+    mapnbv_core
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# Thin ROS layer: parameter mapping, message conversions, the simulator front end.
-add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc)
+# Thin ROS layer: parameter mapping, message conversions, the simulator front end, rviz markers.
+add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc)
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 
@@ -42,11 +43,17 @@ target_link_libraries(communication_relay mapnbv_ros ${catkin_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
+  catkin_add_gtest(test_visualization test/test_visualization.cc)
+  target_link_libraries(test_visualization mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()
 
 install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node planner_node mission_monitor communication_relay
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# rviz: the configuration generator and the launcher (rviz:=true in the launch files).
+catkin_install_python(PROGRAMS scripts/make_rviz_config.py scripts/rviz_launcher.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -15,10 +15,14 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>mapnbv_msgs</depend>
   <depend>mapnbv_core</depend>
   <depend>yaml-cpp</depend>
+  <!-- rviz:=true in the launch files (scripts/rviz_launcher.py); optional: without it the
+       launcher says so and the rest runs. -->
+  <exec_depend>python3-yaml</exec_depend>
   <test_depend>rosunit</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -5,7 +5,8 @@
 //   mapnbv_evaluate --experiment config/benchmark.yaml [--out DIR] [--jobs N]
 //       [--objects MANIFEST_OR_FOLDER]... [--up-axis z] [--size 20 | --size 0 --scale 0.01]
 //       [--per-class N] [--class NAME]
-//       [--strategies map_nbv,frontier] [--team-sizes 2,4,6] [--seeds 1,2] [--force] [--list]
+//       [--strategies map_nbv,frontier] [--team-sizes 2,4,6] [--seeds 1,2] [--only OBJECT_ID,...]
+//       [--trace] [--no-merge] [--force] [--list]
 //
 // Objects come from manifests (data/procedural/manifest.yaml, data/flightgear/manifest.yaml) or
 // from any folder of meshes (obj, ply, stl, off, ac, dae, 3ds, fbx, gltf, glb) with an up axis
@@ -14,8 +15,11 @@
 // labels the objects of a folder (default: each file's folder name).
 // Each mission runs in its own worker process (this binary with --run-job), `jobs` at a time, so
 // runs are independent (OMPL and the simulator are seeded per process) and use all cores.
-// Resumable: a run whose results exist is skipped (unless --force). Output folder:
-//   runs/<object>/<strategy>_n<team>_s<seed>.{job.yaml,rounds.csv,run.csv,ply,log}
+// Resumable: a run whose results exist is skipped (unless --force). --trace also saves each
+// mission's trace (evaluation/mission_trace.h; mapnbv_render_trace draws it), rerunning finished
+// runs that have none (missions are deterministic: the numbers stay the same); --no-merge leaves
+// rounds.csv / runs.csv as they are (for a partial rerun of a larger experiment). Output folder:
+//   runs/<object>/<strategy>_n<team>_s<seed>.{job.yaml,rounds.csv,run.csv,ply,log,trace/}
 //   rounds.csv  one row per robot per planning round (all runs)
 //   runs.csv    one row per mission
 //   experiment.yaml  the experiment as run (objects resolved)
@@ -77,6 +81,7 @@ struct Settings {
   double comm_range = 0.0;
   int max_iterations = -1;
   int threads_per_job = 1;
+  bool trace = false;
 };
 
 [[noreturn]] void usage(const std::string& message) {
@@ -199,7 +204,8 @@ void writeJobFile(const fs::path& path, const Job& j, const Settings& s) {
   e << YAML::Key << "scene" << YAML::Value << s.scene << YAML::Key << "config_dir" << YAML::Value << s.config_dir
     << YAML::Key << "model" << YAML::Value << s.model << YAML::Key << "motion_mode" << YAML::Value << s.motion_mode
     << YAML::Key << "comm_range" << YAML::Value << s.comm_range << YAML::Key << "max_iterations" << YAML::Value
-    << s.max_iterations << YAML::Key << "threads" << YAML::Value << s.threads_per_job;
+    << s.max_iterations << YAML::Key << "threads" << YAML::Value << s.threads_per_job << YAML::Key << "trace"
+    << YAML::Value << s.trace;
   e << YAML::EndMap;
   std::ofstream(path) << e.c_str() << "\n";
 }
@@ -232,6 +238,11 @@ MissionConfig missionOf(const YAML::Node& job, const std::string& job_path) {
   mc.strategy.predictor.model_path = job["model"].as<std::string>();
   mc.strategy.predictor.threads = threads;
   mc.strategy.planner.threads = threads;
+  if (job["trace"] && job["trace"].as<bool>()) {
+    const std::string stem = job_path.substr(0, job_path.size() - std::string(".job.yaml").size());
+    mc.trace_dir = stem + ".trace";
+    mc.trace_label = o["id"].as<std::string>();
+  }
   return mc;
 }
 
@@ -267,7 +278,7 @@ int runJob(const std::string& job_path) {
              << r.team.points_seen << "," << r.team.cd_l2 << "," << r.team.coverage << "," << r.distance_flown << ","
              << r.planning_ms << "," << r.assignment_ms << "," << r.bytes_sent << "," << r.gain << "," << r.view_index
              << "," << r.subgraph_size << "\n";
-    });
+    }, progressPrinter(mc.stopping.max_iterations));
     rounds.close();
     // Summary of the mission at stop.
     std::set<int> decided_rounds;
@@ -348,11 +359,11 @@ std::vector<std::string> splitCsv(const std::string& row) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string experiment, out_dir, up_axis_cli, strategies_cli, teams_cli, seeds_cli, class_cli;
+  std::string experiment, out_dir, up_axis_cli, strategies_cli, teams_cli, seeds_cli, class_cli, only_cli;
   std::vector<std::string> objects_cli;
   int jobs_cli = 0, per_class_cli = -1;
   double size_cli = -1.0, scale_cli = -1.0;
-  bool force = false, list_only = false;
+  bool force = false, list_only = false, settings_trace = false, no_merge = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -373,6 +384,9 @@ int main(int argc, char** argv) {
     else if (a == "--team-sizes") teams_cli = next();
     else if (a == "--seeds") seeds_cli = next();
     else if (a == "--force") force = true;
+    else if (a == "--trace") settings_trace = true;
+    else if (a == "--no-merge") no_merge = true;
+    else if (a == "--only") only_cli = next();
     else if (a == "--list") list_only = true;
     else usage("unknown option " + a);
   }
@@ -396,6 +410,7 @@ int main(int argc, char** argv) {
     settings.config_dir = fs::weakly_canonical(r.resolvePath(config_dir)).string();
     settings.model = model.empty() ? std::string(MAPNBV_DEFAULT_MODEL) : r.resolvePath(model);
     if (out_dir.empty()) out_dir = r.resolvePath(output);
+    settings.trace = settings_trace;
     settings.motion_mode = "fly";
     r.get("motion_mode", &settings.motion_mode);
     r.checkOneOf("motion_mode", settings.motion_mode, {"fly", "teleport"});
@@ -439,6 +454,16 @@ int main(int argc, char** argv) {
         const std::string path = o.resolvePath(manifest.empty() ? folder : manifest);
         for (auto& spec : readObjectSource(path, o.where(), up, size, scale, per_class, cls, source)) objects.push_back(spec);
       }
+    }
+    if (!only_cli.empty()) {
+      const auto ids = splitList(only_cli);
+      std::vector<ObjectSpec> kept;
+      for (const auto& o : objects)
+        if (std::find(ids.begin(), ids.end(), o.id) != ids.end()) kept.push_back(o);
+      for (const auto& id : ids)
+        if (std::none_of(kept.begin(), kept.end(), [&](const ObjectSpec& o) { return o.id == id; }))
+          throw InputError("--only", "no object '" + id + "' in the experiment's objects");
+      objects = kept;
     }
     if (objects.empty()) throw InputError(experiment + ":objects", "no objects selected");
 
@@ -527,7 +552,8 @@ int main(int argc, char** argv) {
   int skipped = 0;
   for (const auto& j : all_jobs) {
     fs::create_directories((out / j.stem).parent_path());
-    if (!force && fs::exists(out / (j.stem + ".run.csv"))) {
+    const bool traced = !settings.trace || fs::exists(out / (j.stem + ".trace") / "trace.yaml");
+    if (!force && traced && fs::exists(out / (j.stem + ".run.csv"))) {
       ++skipped;
       continue;
     }
@@ -595,6 +621,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (no_merge) {
+    std::printf("done: %zu run in %s, %zu failed (tables not rewritten: --no-merge)\n", done,
+                formatDuration(total).c_str(), failures.size());
+    return failures.empty() ? 0 : 3;
+  }
   // Merge every finished run of this experiment, in job order.
   std::ofstream rounds(out / "rounds.csv"), runs(out / "runs.csv");
   rounds << kRoundsHeader << "\n";
@@ -629,7 +661,6 @@ int main(int argc, char** argv) {
     e << r;
     std::ofstream(out / "experiment.yaml") << "# as run by mapnbv_evaluate (objects resolved)\n" << e.c_str() << "\n";
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("done: %zu missions in the tables (%s), %zu run now in %s (%.0f CPU-process seconds), %zu failed\n", merged,
               (out / "runs.csv").string().c_str(), done, formatDuration(total).c_str(), busy_s, failures.size());
   for (const auto& f : failures) std::printf("  failed: %s (log: %s.log)\n", f.c_str(), (out / f).string().c_str());

@@ -3,9 +3,11 @@
 //   mapnbv_run_mission --scene config/default_scene.yaml [--config-dir config] [--robots 2]
 //       [--seed 1] [--mode fly|teleport] [--comm-range 0] [--predictor network|principal_symmetry|none]
 //       [--strategy map_nbv|io_ip|centralized_greedy|centralized_optimal|frontier|oracle|random]
-//       [--model models_onnx/completion.onnx] [--out results/batch/metrics.csv]
+//       [--model models_onnx/completion.onnx] [--out results/batch/metrics.csv] [--trace DIR]
 // Prints a progress line per robot and round and writes one CSV row per robot per round.
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +19,7 @@
 using namespace mapnbv;
 
 int main(int argc, char** argv) {
-  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy;
+  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy, trace;
   int robots = -1, seed = -1;
   double range = 0.0;
   for (int i = 1; i < argc; ++i) {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     else if (a == "--comm-range") range = std::atof(next().c_str());
     else if (a == "--predictor") predictor = next();
     else if (a == "--strategy") strategy = next();
+    else if (a == "--trace") trace = next();
     else if (a == "--model") model = next();
     else if (a == "--out") out = next();
     else {
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     if (!predictor.empty()) mc.strategy.predictor.type = predictor;
     mc.strategy.predictor.model_path = model;
     if (!strategy.empty()) mc.strategy.type = strategy;
+    mc.trace_dir = trace;
     std::printf("mission: %s, %d robots, %s mode, seed %llu, strategy %s, predictor %s, comm range %s\n", scene.c_str(),
                 mc.sim.num_robots, mc.sim.motion_mode.c_str(), static_cast<unsigned long long>(mc.sim.seed),
                 mc.strategy.type.c_str(), mc.strategy.predictor.type.c_str(),
@@ -79,7 +83,7 @@ int main(int argc, char** argv) {
             << r.team.cd_l2 << "," << r.team.cd_mean << "," << r.team.cd_l2_normalized << "," << r.team.coverage << ","
             << r.distance_flown << "," << r.planning_ms << "," << r.gain << "," << r.max_gain << "," << r.view_index
             << "," << r.subgraph_size << "," << r.view.x() << "," << r.view.y() << "," << r.view.z() << "\n";
-    });
+    }, progressPrinter(mc.stopping.max_iterations));
     if (!out.empty()) writePly(std::filesystem::path(out).replace_extension(".ply").string(), runner.teamCloud());
     const auto& last = records.back().team;
     std::printf("final: %zu points seen, CD-l2 %.5f m^2, coverage %.3f\n", last.points_seen, last.cd_l2, last.coverage);

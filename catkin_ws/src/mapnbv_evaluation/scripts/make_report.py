@@ -1047,6 +1047,36 @@ class Report:
                   PAPER_TABLE1_RECOMPUTED))
         self.w()
 
+    def section_screenshots(self):
+        """Offline renders of traced missions (figures/screens/<mission>/, written by
+        mapnbv_render_trace): the iteration strip (Fig. 1 analogue) and top-down flight paths
+        (Fig. 5 analogue) of each."""
+        root = os.path.join(self.res.folder, "figures", "screens")
+        if not os.path.isdir(root):
+            return
+        missions = sorted(d for d in os.listdir(root) if os.path.isdir(os.path.join(root, d)))
+        shown = []
+        for m in missions:
+            images = [f for f in ("strip_iso.png", "paths_top.png") if os.path.isfile(os.path.join(root, m, f))]
+            if images:
+                shown.append((m, images))
+        if not shown:
+            return
+        self.w("## Looking at the missions")
+        self.w()
+        self.w("Rendered offline (OSMesa, `mapnbv_render_trace`) from the mission traces: per mission "
+               "the iteration strip (observations coloured by robot, the prediction in grey, candidate "
+               "views coloured by gain, chosen views bold; as the paper's Fig. 1) and the flight paths "
+               "seen from above (as Fig. 5).")
+        self.w()
+        rel = os.path.relpath(root, os.path.dirname(os.path.abspath(self.out_path)))
+        for m, images in shown:
+            self.w("**%s**" % m.replace("__", ", "))
+            self.w()
+            for f in images:
+                self.w("![%s %s](%s/%s/%s)" % (m, f[:-4], rel, m, f))
+                self.w()
+
     def section_notes(self):
         if self.notes_text is None:
             return
@@ -1111,6 +1141,7 @@ class Report:
         self.section_runtime()
         self.section_distance()
         self.section_headline()
+        self.section_screenshots()
         self.section_notes()
         self.section_reproduce()
         with open(self.out_path, "w", encoding="utf-8") as f:

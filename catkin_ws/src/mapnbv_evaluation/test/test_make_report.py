@@ -318,6 +318,24 @@ class TestReport(unittest.TestCase):
         self.assertIn("| (c) 4 robots |", text)
         self.assertIn("5.00x", text)
 
+    def test_screenshots_are_embedded(self):
+        folder = make_results(os.path.join(self.tmp, "screens"), strategies=["map_nbv", "frontier"],
+                              team_sizes=[2], experiment=False)
+        shot_dir = os.path.join(folder, "figures", "screens", "box__map_nbv__2_robots")
+        os.makedirs(shot_dir)
+        src = os.path.join(folder, "figures")
+        report = mr.make_report(folder)  # writes the plots we reuse as stand-in images
+        shutil.copy(os.path.join(src, "table1_points_seen.png"), os.path.join(shot_dir, "strip_iso.png"))
+        shutil.copy(os.path.join(src, "table1_points_seen.png"), os.path.join(shot_dir, "paths_top.png"))
+        os.makedirs(os.path.join(folder, "figures", "screens", "empty_mission"))  # nothing to show: skipped
+        mr.make_report(folder)
+        with open(report.out_path) as f:
+            text = f.read()
+        self.assertIn("## Looking at the missions", text)
+        self.assertIn("(figures/screens/box__map_nbv__2_robots/strip_iso.png)", text)
+        self.assertIn("(figures/screens/box__map_nbv__2_robots/paths_top.png)", text)
+        self.assertNotIn("empty_mission", text)
+
     def test_subprocess_with_notes_and_out(self):
         notes = os.path.join(self.tmp, "NOTES.md")
         with open(notes, "w") as f:

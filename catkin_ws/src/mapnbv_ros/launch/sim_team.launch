@@ -1,5 +1,6 @@
 <!-- A simulated team on simulated time: the simulator (all robots), the communication relay,
-     and per robot perception, prediction and (planner:=true) the MAP-NBV planner. -->
+     and per robot perception, prediction and (planner:=true) the MAP-NBV planner; rviz:=true
+     opens rviz with a configuration generated for the team (scripts/rviz_launcher.py). -->
 <launch>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="scene" default="$(arg config_dir)/default_scene.yaml"/>
@@ -12,6 +13,7 @@
   <arg name="comm_loss" default="0.0"/>
   <arg name="comm_latency" default="0.0"/>
   <arg name="results_dir" default=""/>
+  <arg name="rviz" default="false"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
     <param name="config_file" value="$(arg scene)"/>
@@ -34,5 +36,7 @@
     <arg name="planner" value="$(arg planner)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="scene" value="$(arg scene)"/>
   </include>
 </launch>

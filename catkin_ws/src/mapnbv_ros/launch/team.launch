@@ -1,4 +1,5 @@
-<!-- Robots id .. num_robots-1 (recursive include: roslaunch has no loops). -->
+<!-- Robots id .. num_robots-1 (recursive include: roslaunch has no loops). rviz:=true opens rviz
+     with a configuration generated for num_robots (scene: the simulator YAML, for the camera). -->
 <launch>
   <arg name="num_robots"/>
   <arg name="id" default="0"/>
@@ -7,6 +8,10 @@
   <arg name="planner" default="true"/>
   <arg name="results_dir" default=""/>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
+  <arg name="rviz" default="false"/>
+  <arg name="scene" default=""/>
+  <node if="$(eval arg('rviz') and arg('id') == 0)" pkg="mapnbv_ros" type="rviz_launcher.py" name="rviz"
+        output="screen" args="--robots $(arg num_robots) --object-size $(arg object_size) --scene '$(arg scene)'"/>
   <include file="$(dirname)/robot.launch">
     <arg name="id" value="$(arg id)"/>
     <arg name="object_size" value="$(arg object_size)"/>

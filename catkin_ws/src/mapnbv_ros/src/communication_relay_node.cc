@@ -3,12 +3,17 @@
 // latency, and counts bytes per message type. Each robot publishes on /<robot>/outbox/<channel>
 // and receives on /<robot>/inbox/<channel>; with real radios the same nodes run with the inbox
 // and outbox remapped onto the radio's topics, no code change.
+// For rviz it publishes /relay/links (latched visualization_msgs/MarkerArray in ~world_frame):
+// the links between robots in range and a label per subgraph, from the positions it decides
+// delivery with (each robot's state, which the simulator publishes at captures, departures and
+// arrivals; not during a flight).
 #include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/Claim.h>
 #include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/RobotState.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <functional>
 
@@ -19,6 +24,7 @@
 
 #include "mapnbv/planning/communication_graph.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/visualization.h"
 
 namespace {
 
@@ -43,7 +49,10 @@ class CommunicationRelay {
     std::vector<std::string> channels = {"observations", "claims", "beacons"};
     p.get("channels", &channels);
     p.get("stats_period", &stats_period_);
+    p.get("world_frame", &world_frame_);
+    p.get("marker_scale", &marker_scale_);
     p.rejectUnknownKeys();
+    p.checkPositive("marker_scale", marker_scale_);
     p.checkRange("num_robots", num_robots_, 1, 1000);
     p.checkRange("loss", loss_, 0.0, 1.0);
     p.checkNonNegative("latency", latency_);
@@ -51,12 +60,15 @@ class CommunicationRelay {
     rng_.seed(static_cast<std::uint64_t>(seed));
     positions_.assign(num_robots_, Eigen::Vector3d::Zero());
     known_.assign(num_robots_, false);
+    links_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("/relay/links", 1, true);
     for (int i = 0; i < num_robots_; ++i) {
       const std::string ns = "/" + prefix_ + std::to_string(i);
       subs_.push_back(nh_.subscribe<mapnbv_msgs::RobotState>(ns + "/state", 10, [this, i](const mapnbv_msgs::RobotState::ConstPtr& m) {
         std::lock_guard<std::mutex> l(mutex_);
         positions_[i] = Eigen::Vector3d(m->pose.position.x, m->pose.position.y, m->pose.position.z);
         known_[i] = positions_[i].allFinite();
+        links_pub_.publish(mapnbv_ros::viz::linkMarkers(positions_, known_, range_, world_frame_, m->header.stamp,
+                                                        marker_scale_));
       }));
       for (const auto& c : channels) {
         if (c == "observations") addChannel<mapnbv_msgs::Observation>(i, c);
@@ -152,7 +164,8 @@ class CommunicationRelay {
   ros::NodeHandle nh_;
   int num_robots_ = 2;
   double range_ = 0.0, loss_ = 0.0, latency_ = 0.0, stats_period_ = 1.0;
-  std::string prefix_ = "robot_";
+  std::string prefix_ = "robot_", world_frame_ = "world";
+  double marker_scale_ = 1.0;  // text height of the link labels (m)
   std::mt19937_64 rng_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<bool> known_;
@@ -160,7 +173,7 @@ class CommunicationRelay {
   std::map<std::pair<int, std::string>, ros::Publisher> inbox_;
   std::map<std::string, ChannelStats> stats_;
   std::multimap<ros::WallTime, Pending> queue_;
-  ros::Publisher stats_pub_;
+  ros::Publisher stats_pub_, links_pub_;
   ros::WallTimer timer_, stats_timer_;
   std::mutex mutex_;
 };

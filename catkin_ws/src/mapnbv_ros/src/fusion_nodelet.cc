@@ -4,7 +4,10 @@
 // Subscribes observation (own, from depth segmentation), neighbour_observations (delivered by
 // the communication relay, or a shared team topic; own robot_id is ignored there).
 // Publishes fused_cloud (PointCloud2, world), octomap (mapnbv_msgs/OctomapBinary),
-// fusion_status, observation_out (own observations, to be shared with neighbours).
+// fusion_status, observation_out (own observations, to be shared with neighbours), and for rviz
+// octomap_occupied (latched PointCloud2 of the occupied cells' centres at the OctoMap's
+// resolution, world frame; built every ~visualization/octomap_every updates while someone
+// listens, at most ~visualization/max_cells cells).
 #include <mapnbv_msgs/FusionStatus.h>
 #include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/OctomapBinary.h>
@@ -17,6 +20,7 @@
 #include "mapnbv/mapping/observation_fusion.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/visualization.h"
 
 namespace mapnbv_ros {
 
@@ -31,6 +35,14 @@ class FusionNodelet : public nodelet::Nodelet {
       params.get("world_frame", &world_frame_);
       params.get("octomap_every", &octomap_every_);
       config = mapnbv::FusionConfig::fromConfig(params);
+      mapnbv::ConfigReader vis = params.child("visualization");
+      vis.get("octomap_every", &occupied_every_);
+      int max_cells = static_cast<int>(occupied_max_cells_);
+      vis.get("max_cells", &max_cells);
+      vis.rejectUnknownKeys();
+      vis.checkRange("octomap_every", occupied_every_, 0, 1000000);  // 0: never
+      vis.checkNonNegative("max_cells", max_cells);
+      occupied_max_cells_ = static_cast<std::size_t>(max_cells);
       params.rejectUnknownKeys();
       params.checkNonNegative("robot_id", robot_id_);
       params.checkRange("octomap_every", octomap_every_, 1, 1000000);
@@ -42,6 +54,10 @@ class FusionNodelet : public nodelet::Nodelet {
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("fused_cloud", 2, true);
     octomap_pub_ = nh.advertise<mapnbv_msgs::OctomapBinary>("octomap", 2, true);
     status_pub_ = nh.advertise<mapnbv_msgs::FusionStatus>("fusion_status", 10, true);
+    if (occupied_every_ > 0)
+      occupied_pub_ = nh.advertise<sensor_msgs::PointCloud2>(
+          "octomap_occupied", 1, [this](const ros::SingleSubscriberPublisher&) { onOccupiedSubscriber(); },
+          ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
     // Latched: a neighbour that connects late still gets our latest observation.
     share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10, true);
     own_sub_ = nh.subscribe<mapnbv_msgs::Observation>("observation", 10,
@@ -101,6 +117,11 @@ class FusionNodelet : public nodelet::Nodelet {
       m.data.assign(data.begin(), data.end());
       octomap_pub_.publish(m);
     }
+    if (occupied_every_ > 0 && updates_ % occupied_every_ == 0) {
+      // Built only for listeners; one that connects later gets the current map on connecting.
+      occupied_stale_ = true;
+      if (occupied_pub_.getNumSubscribers() > 0) publishOccupied(stamp);
+    }
     mapnbv_msgs::FusionStatus s;
     s.header.stamp = stamp;
     s.header.frame_id = world_frame_;
@@ -122,11 +143,29 @@ class FusionNodelet : public nodelet::Nodelet {
     status_pub_.publish(s);
   }
 
+  void publishOccupied(const ros::Time& stamp) {
+    bool truncated = false;
+    const mapnbv::PointCloud cells = viz::occupiedCells(fusion_->occupancy().tree(), occupied_max_cells_, &truncated);
+    if (truncated)
+      NODELET_WARN_THROTTLE(10.0, "fusion: octomap_occupied shows only %zu occupied cells (visualization/max_cells)",
+                            occupied_max_cells_);
+    occupied_pub_.publish(toPointCloud2(cells, world_frame_, stamp));
+    occupied_stale_ = false;
+  }
+
+  void onOccupiedSubscriber() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (occupied_stale_) publishOccupied(last_stamp_);
+  }
+
   int robot_id_ = 0;
   std::string world_frame_ = "world";
   int octomap_every_ = 1;
+  int occupied_every_ = 1;
+  std::size_t occupied_max_cells_ = 200000;
+  bool occupied_stale_ = false;  // the published octomap_occupied is older than the map
   std::unique_ptr<mapnbv::ObservationFusion> fusion_;
-  ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_;
+  ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_, occupied_pub_;
   ros::Subscriber own_sub_, neighbour_sub_;
   std::mutex mutex_;
   std::uint64_t updates_ = 0;

@@ -8,7 +8,8 @@
 //
 // Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
 // inbox/beacons. Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
-// outbox/beacons, planner_status.
+// outbox/beacons, planner_status, and visualization (latched MarkerArray of each round's
+// candidates, chosen view and path, for rviz; ~visualization/enabled, ~visualization/arrow_length).
 #include <geometry_msgs/PoseStamped.h>
 #include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/Claim.h>
@@ -20,6 +21,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Empty.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <atomic>
 #include <filesystem>
@@ -37,6 +39,7 @@
 #include "mapnbv/planning/novelty.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/visualization.h"
 
 namespace mapnbv_ros {
 
@@ -79,6 +82,13 @@ class PlannerNodelet : public nodelet::Nodelet {
         p.checkPositive("voxel_size_ratio", voxel_size_ratio);
       }
       config_ = mapnbv::NbvPlannerConfig::fromConfig(planner);
+      mapnbv::ConfigReader vis = p.child("visualization");
+      vis.get("enabled", &visualize_);
+      double arrow_length = 0.0;  // 0: 0.15 x the object size
+      vis.get("arrow_length", &arrow_length);
+      vis.rejectUnknownKeys();
+      vis.checkNonNegative("arrow_length", arrow_length);
+      arrow_length_ = arrow_length > 0.0 ? arrow_length : 0.15 * object_size;
       if (!planner.has("voxel_size")) {
         config_.voxel_size = voxel_size_ratio * object_size;  // as fusion's default
         config_.visibility.point_spacing = config_.voxel_size;
@@ -106,6 +116,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     claim_pub_ = nh.advertise<mapnbv_msgs::Claim>("outbox/claims", 10);
     beacon_pub_ = nh.advertise<mapnbv_msgs::Beacon>("outbox/beacons", 10);
     status_pub_ = nh.advertise<mapnbv_msgs::PlannerStatus>("planner_status", 10, true);
+    if (visualize_) viz_pub_ = nh.advertise<visualization_msgs::MarkerArray>("visualization", 1, true);
     subs_.push_back(nh.subscribe<mapnbv_msgs::FusionStatus>("fusion_status", 10, [this](const mapnbv_msgs::FusionStatus::ConstPtr& m) {
       update([&] { fusion_ = *m; have_fusion_ = true; });
     }));
@@ -307,6 +318,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());
         ok = false;
       }
+      publishMarkers(ok ? decision : mapnbv::NbvDecision{}, pose.translation(), round);
       l.lock();
       const bool chosen = ok && decision.status == mapnbv::NbvDecision::Status::kChosen;
       broadcastClaim(round, chosen ? &decision : nullptr);
@@ -348,6 +360,18 @@ class PlannerNodelet : public nodelet::Nodelet {
     } catch (const std::exception& e) {
       NODELET_ERROR("planner %d: cannot save the final model: %s", robot_id_, e.what());
     }
+  }
+
+  // rviz: this round's candidates (coloured by gain), chosen view and path (visualization.h).
+  void publishMarkers(const mapnbv::NbvDecision& d, const Eigen::Vector3d& start, int round) {
+    if (!visualize_) return;
+    viz::PlanMarkerOptions o;
+    o.frame = world_frame_;
+    o.robot_id = robot_id_;
+    o.round = round;
+    o.arrow_length = arrow_length_;
+    o.camera_pitch = config_.camera_pitch;
+    viz_pub_.publish(viz::planMarkers(d, start, o, ros::Time::now()));
   }
 
   void broadcastClaim(int round, const mapnbv::NbvDecision* d) {
@@ -436,10 +460,12 @@ class PlannerNodelet : public nodelet::Nodelet {
   double claim_timeout_ = 5.0, neighbour_timeout_ = 3.0, observation_timeout_ = 30.0,
          neighbour_observation_timeout_ = 5.0, prediction_timeout_ = 10.0,
          beacon_period_ = 0.5;
+  bool visualize_ = true;
+  double arrow_length_ = 2.0;
   mapnbv::StoppingRule stopping_;
   mapnbv::NbvPlannerConfig config_;
   std::unique_ptr<mapnbv::NbvPlanner> planner_;
-  ros::Publisher goal_view_pub_, goal_path_pub_, capture_pub_, claim_pub_, beacon_pub_, status_pub_;
+  ros::Publisher goal_view_pub_, goal_path_pub_, capture_pub_, claim_pub_, beacon_pub_, status_pub_, viz_pub_;
   std::vector<ros::Subscriber> subs_;
   ros::WallTimer beacon_timer_;
   std::mutex mutex_;

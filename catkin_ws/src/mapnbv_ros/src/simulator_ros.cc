@@ -27,6 +27,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   params.get("capture_on_arrival", &cfg_.capture_on_arrival);
   params.get("start_timeout", &cfg_.start_timeout);
   params.get("start_settle", &cfg_.start_settle);
+  params.get("flown_path_spacing", &cfg_.flown_path_spacing);
+  params.get("flown_path_max_poses", &cfg_.flown_path_max_poses);
   // Launch-time overrides of the simulator YAML.
   int num_robots = -1, seed = -1;
   std::string motion_mode;
@@ -34,6 +36,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   params.get("seed", &seed);
   params.get("motion_mode", &motion_mode);
   params.rejectUnknownKeys();
+  params.checkPositive("flown_path_spacing", cfg_.flown_path_spacing);
+  params.checkRange("flown_path_max_poses", cfg_.flown_path_max_poses, 2, 10000000);
 
   mapnbv::SimulatorConfig sc = mapnbv::SimulatorConfig::fromFile(cfg_.config_file);
   if (num_robots != -1) {
@@ -74,6 +78,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     r.info = rn.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 4);
     r.state = rn.advertise<mapnbv_msgs::RobotState>("state", 10, true);
     r.distance = rn.advertise<std_msgs::Float64>("distance_flown", 10, true);
+    r.flown_path = rn.advertise<nav_msgs::Path>("flown_path", 1, true);
+    r.flown.header.frame_id = cfg_.world_frame;
     r.goal_view = rn.subscribe<geometry_msgs::PoseStamped>("goal_view", 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& m) { onGoalView(i, m); });
     r.goal_path = rn.subscribe<nav_msgs::Path>("goal_path", 10, [this, i](const nav_msgs::Path::ConstPtr& m) { onGoalPath(i, m); });
     r.capture = rn.subscribe<std_msgs::Empty>("capture", 10, [this, i](const std_msgs::Empty::ConstPtr&) { onCapture(i); });
@@ -107,7 +113,10 @@ void SimulatorRos::start() {
   info.mesh = sim_->config().scene.target.mesh;
   target_info_pub_.publish(info);
   publishPoses(/*record=*/false);
-  for (int i = 0; i < sim_->numRobots(); ++i) publishState(i);
+  for (int i = 0; i < sim_->numRobots(); ++i) {
+    publishState(i);
+    recordFlown(i, true);
+  }
   running_ = true;
   thread_ = std::thread([this] {
     if (cfg_.capture_on_start) {
@@ -221,6 +230,30 @@ void SimulatorRos::publishState(int id) {
   io_[id].distance.publish(d);
 }
 
+void SimulatorRos::recordFlown(int id, bool arrived) {
+  nav_msgs::Path& path = io_[id].flown;
+  const mapnbv::Transform& pose = sim_->robot(id).pose;
+  if (!path.poses.empty()) {
+    const auto& last = path.poses.back().pose.position;
+    const double moved = (pose.translation() - Eigen::Vector3d(last.x, last.y, last.z)).norm();
+    if (moved < (arrived ? 1e-3 : cfg_.flown_path_spacing)) return;
+  }
+  geometry_msgs::PoseStamped p;
+  p.header.frame_id = cfg_.world_frame;
+  p.header.stamp = now();
+  p.pose = toPose(pose);
+  path.poses.push_back(p);
+  if (static_cast<int>(path.poses.size()) > cfg_.flown_path_max_poses) {
+    // Bounded: keep every other pose (the first and the newest stay).
+    std::vector<geometry_msgs::PoseStamped> kept;
+    for (std::size_t k = 0; k + 1 < path.poses.size(); k += 2) kept.push_back(path.poses[k]);
+    kept.push_back(path.poses.back());
+    path.poses.swap(kept);
+  }
+  path.header.stamp = now();
+  io_[id].flown_path.publish(path);
+}
+
 void SimulatorRos::captureAndPublish(int id) {
   const mapnbv::Capture c = sim_->capture(id);
   if (c.inside_geometry)
@@ -257,6 +290,7 @@ void SimulatorRos::loop() {
           ROS_ERROR("simulator: %s: %s", io_[c.robot].ns.c_str(), e.what());
         }
         publishState(c.robot);
+        recordFlown(c.robot, !sim_->robot(c.robot).moving);  // a teleport jump arrives at once
       }
     }
     bool moving = false;
@@ -265,6 +299,7 @@ void SimulatorRos::loop() {
     const std::vector<int> arrived = sim_->step();
     publishClock();
     publishPoses();
+    for (int i = 0; i < sim_->numRobots(); ++i) recordFlown(i, !sim_->robot(i).moving);
     for (int id : arrived) {
       if (cfg_.capture_on_arrival) captureAndPublish(id);
       else publishState(id);

@@ -1,6 +1,9 @@
 #include "mapnbv/evaluation/mission_runner.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/planning/communication_graph.h"
@@ -74,7 +77,6 @@ std::size_t claimBytes(std::size_t voxels) { return 120 + 8 * voxels; }
 MissionRunner::MissionRunner(const MissionConfig& config)
     : config_(config), sim_(config.sim), camera_(CameraModel::fromConfig(config.sim.camera)) {
   const FusionConfig fc = withObjectSize(config.fusion, sim_.scene().targetSize());
-  for (int i = 0; i < sim_.numRobots(); ++i) fusion_.emplace_back(fc);
   bytes_sent_.assign(sim_.numRobots(), 0);
   voxel_size_ = fc.effectiveVoxelSize();
   TeamStrategyConfig sc = config.strategy;
@@ -84,6 +86,27 @@ MissionRunner::MissionRunner(const MissionConfig& config)
   sc.planner.camera_pitch = config.sim.camera_pitch;
   sc.seed = config.sim.seed;
   strategy_ = TeamStrategy::create(sc);
+  // When everyone always hears everyone (central server, or subgraphs without a range limit),
+  // every robot integrates the same captures in the same order: one fused state serves them
+  // all (the same result, n times less OctoMap insertion).
+  const bool one_group = strategy_->sharing() == ObservationSharing::kCentral ||
+                         (strategy_->sharing() == ObservationSharing::kSubgraph && (!(config.comm_range > 0.0) || std::isinf(config.comm_range)));
+  for (int i = 0; i < sim_.numRobots(); ++i)
+    fusion_.push_back(one_group && i > 0 ? fusion_.front() : std::make_shared<ObservationFusion>(fc));
+  if (!config.trace_dir.empty()) {
+    TraceInfo info;
+    info.object_id = config.trace_label.empty() ? config.sim.scene.target.mesh : config.trace_label;
+    info.mesh = config.sim.scene.target.mesh;
+    info.strategy = sc.type;
+    info.team_size = sim_.numRobots();
+    info.seed = config.sim.seed;
+    info.voxel_size = voxel_size_;
+    info.object_box = sim_.scene().targetBounds().cast<double>();
+    info.has_ground = config.sim.scene.ground_plane.enabled;
+    info.ground_height = config.sim.scene.ground_plane.height;
+    trace_ = std::make_unique<MissionTraceWriter>(config.trace_dir, info);
+    trace_->groundTruth(sim_.scene().groundTruth());
+  }
 }
 
 std::vector<std::vector<int>> MissionRunner::groups() const {
@@ -106,7 +129,7 @@ std::vector<std::vector<int>> MissionRunner::groups() const {
   return out;
 }
 
-void MissionRunner::captureAndShare(const std::vector<int>& robots) {
+void MissionRunner::captureAndShare(const std::vector<int>& robots, int round) {
   const auto group_of = groups();
   for (int id : robots) {
     const Capture c = sim_.capture(id);
@@ -119,9 +142,10 @@ void MissionRunner::captureAndShare(const std::vector<int>& robots) {
     obs.object_points = f.object_points;
     obs.scene_points = f.scene_points;
     obs.free_ray_ends = f.free_rays_end;
+    if (trace_) trace_->capture(id, round, c.sequence, c.T_world_base, obs.object_points);
     for (const auto& g : group_of)
       if (std::find(g.begin(), g.end(), id) != g.end()) {
-        for (int member : g) fusion_[member].integrate(obs);
+        for (int member : g) fusion_[member]->integrate(obs);  // no-op for a shared state
         if (g.size() > 1) bytes_sent_[id] += observationBytes(obs);  // broadcast once
       }
   }
@@ -129,7 +153,7 @@ void MissionRunner::captureAndShare(const std::vector<int>& robots) {
 
 PointCloud MissionRunner::teamCloud() const {
   VoxelCloud team(voxel_size_);
-  for (const auto& f : fusion_) team.insert(f.objectCloud().points());
+  for (const auto& f : fusion_) team.insert(f->objectCloud().points());
   return team.points();
 }
 
@@ -151,12 +175,13 @@ const char* statusName(NbvDecision::Status s) {
 }
 }  // namespace
 
-std::vector<RoundRecord> MissionRunner::run(const std::function<void(const RoundRecord&)>& progress) {
+std::vector<RoundRecord> MissionRunner::run(const std::function<void(const RoundRecord&)>& progress,
+                                            const std::function<void(const RoundSummary&)>& round_done) {
   std::vector<RoundRecord> records;
   const int n = sim_.numRobots();
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  captureAndShare(all);
+  captureAndShare(all, -1);
   std::vector<bool> stopped(n, false);
   std::vector<std::size_t> points_before(n, 0);
   for (int round = 0; std::count(stopped.begin(), stopped.end(), false) > 0; ++round) {
@@ -168,7 +193,7 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
       input.ground_truth = &sim_.scene().groundTruth();
       for (int id : g) {  // ascending ids: the sequential greedy order
         if (stopped[id]) continue;
-        const std::size_t now = fusion_[id].pointsSeen();
+        const std::size_t now = fusion_[id]->pointsSeen();
         if (round > 0 && config_.stopping.shouldStop(points_before[id], now, round)) {
           stopped[id] = true;
           RoundRecord rec;
@@ -181,7 +206,7 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
           continue;
         }
         points_before[id] = now;
-        input.robots.push_back(RobotInput{id, sim_.robot(id).pose, &fusion_[id]});
+        input.robots.push_back(RobotInput{id, sim_.robot(id).pose, fusion_[id].get()});
       }
       if (input.robots.empty()) continue;
       const TeamRoundResult result = strategy_->decideRound(input);
@@ -190,13 +215,14 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
         rec.robot = p.robot;
         rec.round = round;
         rec.subgraph_size = static_cast<int>(g.size());
-        rec.robot_points = fusion_[p.robot].pointsSeen();
+        rec.robot_points = fusion_[p.robot]->pointsSeen();
         rec.status = statusName(p.status);
         rec.planning_ms = p.planning_ms;
         rec.assignment_ms = result.decision_ms;
         rec.assignment_optimal = result.optimal;
         rec.max_gain = p.max_gain;
         if (p.claimed_voxels > 0) bytes_sent_[p.robot] += claimBytes(p.claimed_voxels);
+        if (trace_) trace_->plan(round, p);
         if (p.chosen()) {
           rec.gain = p.gain;
           rec.view_index = p.view_index;
@@ -207,6 +233,11 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
           for (size_t k = 1; k < w.size(); ++k)
             path.push_back(Waypoint{w[k], k + 1 == w.size() ? p.view.yaw : yawFacing(w[k - 1], w[k])});
           if (path.empty()) path.push_back({p.view.position, p.view.yaw});
+          if (trace_) {
+            std::vector<Eigen::Vector3d> flown{sim_.robot(p.robot).pose.translation()};
+            for (const auto& wp : path) flown.push_back(wp.position);
+            trace_->path(p.robot, round, flown);
+          }
           sim_.followPath(p.robot, path);
         }
         moving.push_back(p.robot);  // every active robot captures this round (holding: in place)
@@ -221,7 +252,7 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
       any = false;
       for (int id : moving) any = any || sim_.robot(id).moving;
     }
-    if (!moving.empty()) captureAndShare(moving);
+    if (!moving.empty()) captureAndShare(moving, round);
     const ReconstructionMetrics team = scoreTeam();
     std::stable_sort(records.begin() + first_of_round, records.end(),
                      [](const RoundRecord& a, const RoundRecord& b) { return a.robot < b.robot; });
@@ -232,8 +263,27 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
         r.bytes_sent = bytes_sent_[r.robot];
         if (progress) progress(r);
       }
+    if (round_done) round_done(RoundSummary{round, static_cast<int>(moving.size()), n, team});
+  }
+  if (trace_) {
+    int rounds = 0;
+    for (const auto& r : records) rounds = std::max(rounds, r.round + 1);
+    trace_->finish(rounds);
   }
   return records;
+}
+
+std::function<void(const MissionRunner::RoundSummary&)> progressPrinter(int max_iterations) {
+  const auto start = std::chrono::steady_clock::now();
+  return [start, max_iterations](const MissionRunner::RoundSummary& s) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int left = s.robots_active > 0 ? std::max(0, max_iterations - s.round - 1) : 0;
+    std::printf("== round %d done: %d/%d robots active, team points %zu, coverage %.3f, CD-l2 %.5f, %.1f s; "
+                "at most %d rounds left (ETA <= %.0f s)\n",
+                s.round, s.robots_active, s.robots, s.team.points_seen, s.team.coverage, s.team.cd_l2, elapsed, left,
+                elapsed / (s.round + 1) * left);
+    std::fflush(stdout);
+  };
 }
 
 }  // namespace mapnbv

@@ -6,6 +6,8 @@
 // Per robot (namespace robot_<i>):
 //   publishes  camera/depth/image_raw (32FC1 m), camera/label/image_raw (mono8 mapnbv::Label),
 //              camera/depth/camera_info, state (mapnbv_msgs/RobotState), distance_flown (Float64),
+//              flown_path (latched nav_msgs/Path in the world frame: a pose every
+//              ~flown_path_spacing m flown, plus every arrival; at most ~flown_path_max_poses),
 //              tf world -> robot_<i>/base_link, static robot_<i>/base_link -> robot_<i>/camera_optical
 //   subscribes goal_view (geometry_msgs/PoseStamped, world), goal_path (nav_msgs/Path, world),
 //              capture (std_msgs/Empty)
@@ -37,6 +39,8 @@ struct SimulatorRosConfig {
   bool capture_on_arrival = true;
   double start_timeout = 30.0;  // wall s to wait for camera subscribers before the first capture
   double start_settle = 1.0;    // wall s for the other connections (team topics) to come up
+  double flown_path_spacing = 0.5;  // m between the poses of flown_path
+  int flown_path_max_poses = 5000;  // beyond, every other pose is dropped
 };
 
 class SimulatorRos {
@@ -48,7 +52,8 @@ class SimulatorRos {
 
  private:
   struct RobotIo {
-    ros::Publisher depth, labels, info, state, distance;
+    ros::Publisher depth, labels, info, state, distance, flown_path;
+    nav_msgs::Path flown;
     ros::Subscriber goal_view, goal_path, capture;
     std::string ns, base_frame, camera_frame;
   };
@@ -67,6 +72,9 @@ class SimulatorRos {
   void publishClock();
   void publishPoses(bool record = true);
   void publishState(int id);
+  // Appends the robot's pose to flown_path when it has moved flown_path_spacing since the last
+  // pose (`arrived`: any move counts) and publishes it.
+  void recordFlown(int id, bool arrived);
   void captureAndPublish(int id);
   bool toWaypoint(const geometry_msgs::PoseStamped& p, const std::string& what, mapnbv::Waypoint* w) const;
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mapnbv/completion/predictor.h"
+#include "mapnbv/evaluation/mission_trace.h"
 #include "mapnbv/mapping/observation_fusion.h"
 #include "mapnbv/metrics/reconstruction_metrics.h"
 #include "mapnbv/planning/novelty.h"
@@ -31,6 +32,8 @@ struct MissionConfig {
   StoppingRule stopping;
   double comm_range = 0.0;      // metres; <= 0: everyone in one subgraph
   double coverage_threshold_ratio = 0.02;
+  std::string trace_dir;        // non-empty: write a mission trace there (evaluation/mission_trace.h)
+  std::string trace_label;      // object id in the trace
 
   // The ROS nodes' YAML files in `config_dir` (segmentation, fusion, prediction, planner; their
   // ROS-only keys are read and ignored) plus the simulator YAML `scene_yaml`. Strategy: map_nbv.
@@ -62,25 +65,38 @@ struct RoundRecord {
 class MissionRunner {
  public:
   explicit MissionRunner(const MissionConfig& config);
-  // Runs to the stopping rule; `progress` (optional) gets each record as it is made.
-  std::vector<RoundRecord> run(const std::function<void(const RoundRecord&)>& progress = {});
+  // Runs to the stopping rule; `progress` (optional) gets each record as it is made,
+  // `round_done` (optional) a summary after each round's captures.
+  struct RoundSummary {
+    int round = 0;
+    int robots_active = 0;  // robots that decided this round (not stopped)
+    int robots = 0;
+    ReconstructionMetrics team;
+  };
+  std::vector<RoundRecord> run(const std::function<void(const RoundRecord&)>& progress = {},
+                               const std::function<void(const RoundSummary&)>& round_done = {});
   const Simulator& simulator() const { return sim_; }
   PointCloud teamCloud() const;
-  const ObservationFusion& fusion(int robot) const { return fusion_.at(robot); }
+  const ObservationFusion& fusion(int robot) const { return *fusion_.at(robot); }
   const TeamStrategy& strategy() const { return *strategy_; }
 
  private:
-  void captureAndShare(const std::vector<int>& robots);
+  void captureAndShare(const std::vector<int>& robots, int round);
   std::vector<std::vector<int>> groups() const;  // who shares / decides together now
   ReconstructionMetrics scoreTeam() const;
 
   MissionConfig config_;
   Simulator sim_;
   CameraModel camera_;
-  std::vector<ObservationFusion> fusion_;
+  std::vector<std::shared_ptr<ObservationFusion>> fusion_;  // per robot (may be shared)
   std::unique_ptr<TeamStrategy> strategy_;
   std::vector<std::size_t> bytes_sent_;
+  std::unique_ptr<MissionTraceWriter> trace_;
   double voxel_size_ = 0.2;
 };
+
+// Progress callback for run(): prints one line per round (robots active, what the team has, and
+// an upper bound on what is left from max_iterations and the time per round so far).
+std::function<void(const MissionRunner::RoundSummary&)> progressPrinter(int max_iterations);
 
 }  // namespace mapnbv

@@ -62,6 +62,13 @@ struct TeamRoundInput {
   const PointCloud* ground_truth = nullptr;   // evaluation only (the oracle)
 };
 
+// A candidate view as scored this round (for traces and visualisation).
+struct CandidateSummary {
+  CandidateView view;
+  std::size_t gain = 0;
+  int feasible = -1;  // 1 reachable, 0 unreachable, -1 not planned
+};
+
 // What one robot does this round.
 struct RobotPlan {
   int robot = 0;
@@ -72,6 +79,8 @@ struct RobotPlan {
   std::size_t gain = 0, max_gain = 0;
   std::size_t claimed_voxels = 0;  // voxels broadcast in the claim (0: nothing broadcast)
   double planning_ms = 0.0;        // this robot's own decision time
+  std::vector<CandidateSummary> candidates;           // what it scored (may be empty)
+  std::shared_ptr<const PointCloud> prediction;       // what it planned on (null: none)
   bool chosen() const { return status == NbvDecision::Status::kChosen; }
 };
 
@@ -102,5 +111,7 @@ class TeamStrategy {
 
 // Converts a planner decision into a robot plan (shared by the strategies built on NbvPlanner).
 RobotPlan planFromDecision(int robot, const NbvDecision& d);
+// The candidates of a decision as summaries.
+std::vector<CandidateSummary> summarize(const std::vector<CandidateEvaluation>& candidates);
 
 }  // namespace mapnbv

@@ -5,6 +5,7 @@
 // Displacements are straight lines (a lower bound on the path); an assigned view that turns out
 // unreachable for its robot is excluded for that robot and the assignment solved again.
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <unordered_map>
 
@@ -30,7 +31,8 @@ class CentralizedOptimalStrategy : public TeamStrategy {
     const ObservationFusion& fusion = *in.robots.front().fusion;
     const PointCloud observed = fusion.objectCloud().points();
     if (observed.empty()) throw InputError("central observed cloud", "no object points seen yet");
-    const PointCloud predicted = predictor_->predict(observed);
+    const auto prediction = std::make_shared<const PointCloud>(predictor_->predict(observed));
+    const PointCloud& predicted = *prediction;
     const auto t_assign = std::chrono::steady_clock::now();
     const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.planner.candidates);
     const std::vector<CandidateEvaluation> gains = planner_.evaluateGains(views, observed, predicted, {}, &fusion.occupancy());
@@ -77,6 +79,10 @@ class CentralizedOptimalStrategy : public TeamStrategy {
       RobotPlan p;
       p.robot = in.robots[i].id;
       p.max_gain = max_gain;
+      p.prediction = prediction;
+      for (size_t c = 0; c < views.size(); ++c)  // unreachable: found so for this robot; the assigned: reached
+        p.candidates.push_back({views[c], gains[c].gain,
+                                std::isinf(problem.cost[i][c]) ? 0 : (static_cast<int>(c) == a.candidate_of_robot[i] && paths[i] ? 1 : -1)});
       const int k = a.candidate_of_robot[i];
       if (paths[i]) {
         strategies::setChosen(&p, views[k], k, *paths[i]);

@@ -46,9 +46,11 @@ class FrontierStrategy : public TeamStrategy {
       p.robot = r.id;
       for (const auto& s : scores) p.max_gain = std::max(p.max_gain, s.unknown_seen);
       p.status = ranked.empty() ? NbvDecision::Status::kNoGain : NbvDecision::Status::kNoFeasibleCandidate;
+      for (size_t k = 0; k < views.size(); ++k) p.candidates.push_back({views[k], scores[k].unknown_seen, -1});
       strategies::Reachability reach(config_.planner, map, region);
       for (int k : ranked) {
         const auto path = reach.plan(r.pose.translation(), views[k].position);
+        p.candidates[k].feasible = path ? 1 : 0;
         if (!path) continue;
         strategies::setChosen(&p, views[k], k, *path);
         p.gain = scores[k].unknown_seen;

@@ -32,6 +32,7 @@ class RandomViewStrategy : public TeamStrategy {
       RobotPlan p;
       p.robot = r.id;
       p.status = NbvDecision::Status::kNoFeasibleCandidate;
+      for (const auto& v : views) p.candidates.push_back({v, 0, -1});
       strategies::Reachability reach(config_.planner, r.fusion->occupancy(), strategies::boundingBox(observed));
       for (int k : order) {
         const bool is_taken = std::any_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) {
@@ -39,6 +40,7 @@ class RandomViewStrategy : public TeamStrategy {
         });
         if (is_taken) continue;
         const auto path = reach.plan(r.pose.translation(), views[k].position);
+        p.candidates[k].feasible = path ? 1 : 0;
         if (!path) continue;
         strategies::setChosen(&p, views[k], k, *path);
         taken.push_back(views[k].position);

@@ -18,27 +18,16 @@ class SequentialGreedyStrategy : public TeamStrategy {
   TeamRoundResult decideRound(const TeamRoundInput& in) override {
     TeamRoundResult out;
     std::vector<Claim> claims;  // of the lower IDs of this group, this round
-    const PointCloud* shared_prediction = nullptr;
-    PointCloud central;
+    std::shared_ptr<const PointCloud> shared_prediction;  // central server: one prediction
     for (const RobotInput& r : in.robots) {
       const PointCloud observed = r.fusion->objectCloud().points();
       if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
-      PointCloud own;
-      const PointCloud* predicted;
-      if (predictOncePerGroup() && shared_prediction) {
-        predicted = shared_prediction;  // central server: one prediction of the one fused cloud
-      } else {
-        own = prediction(observed, in);
-        if (predictOncePerGroup()) {
-          central = std::move(own);
-          shared_prediction = &central;
-          predicted = shared_prediction;
-        } else {
-          predicted = &own;
-        }
-      }
+      std::shared_ptr<const PointCloud> predicted = shared_prediction;
+      if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
+      if (predictOncePerGroup()) shared_prediction = predicted;
       const NbvDecision d = planner_.decide(r.pose, observed, *predicted, &r.fusion->occupancy(), claims);
       RobotPlan p = planFromDecision(r.id, d);
+      p.prediction = predicted;
       if (p.chosen() && in.robots.size() > 1) {
         const CandidateEvaluation& e = d.chosen();
         Claim c;

@@ -21,8 +21,16 @@ std::unique_ptr<TeamStrategy> TeamStrategy::create(const TeamStrategyConfig& con
 
 std::vector<std::string> TeamStrategy::types() { return Registry<TeamStrategy>::types(); }
 
+std::vector<CandidateSummary> summarize(const std::vector<CandidateEvaluation>& candidates) {
+  std::vector<CandidateSummary> out;
+  out.reserve(candidates.size());
+  for (const auto& c : candidates) out.push_back({c.view, c.gain, c.planned ? (c.feasible ? 1 : 0) : -1});
+  return out;
+}
+
 RobotPlan planFromDecision(int robot, const NbvDecision& d) {
   RobotPlan p;
+  p.candidates = summarize(d.candidates);
   p.robot = robot;
   p.status = d.status;
   p.max_gain = d.max_gain;

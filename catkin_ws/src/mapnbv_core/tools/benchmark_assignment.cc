@@ -1,0 +1,110 @@
+// Benchmark (prints figures, asserts nothing): the centralized optimal assignment of n robots to
+// k = 36 candidate views on a real instance (the default airliner, its full surface as the
+// prediction, two captures observed), against sequential greedy and exhaustive enumeration
+// (the paper's O(k^n) evaluation). Enumeration runs up to 4 robots and is extrapolated beyond
+// from its time per assignment.
+//   mapnbv_benchmark_assignment [--mesh FILE] [--points 16384] [--max-robots 8] [--threads 2]
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <unordered_map>
+
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/planning/view_assignment.h"
+#include "mapnbv/sensing/depth_segmentation.h"
+#include "mapnbv/sim/mesh_io.h"
+#include "mapnbv/sim/ray_caster.h"
+#include "mapnbv/sim/surface_sampling.h"
+
+using namespace mapnbv;
+
+int main(int argc, char** argv) {
+  std::string mesh_path = MAPNBV_DEFAULT_MESH;
+  int points = 16384, max_robots = 8, threads = 2;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--mesh")) mesh_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--max-robots")) max_robots = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "unknown option %s (see the header of tools/benchmark_assignment.cc)\n", argv[i]);
+      return 2;
+    }
+  }
+  omp_set_num_threads(threads);
+  TriangleMesh mesh = loadMesh(mesh_path);
+  MeshPlacement place;
+  place.size = 20.0;
+  place.position = Eigen::Vector3d(0, 0, 2);
+  placeMesh(place, mesh_path, &mesh);
+  RayCaster rc;
+  rc.addMesh(mesh, Label::kTarget);
+  rc.commit();
+  const PointCloud predicted = sampleSurface(mesh, points, 1);
+  NbvPlannerConfig cfg;
+  cfg.voxel_size = 0.2;
+  cfg.visibility.point_spacing = 0.2;
+  cfg.threads = threads;
+  const CameraModel cam = CameraModel::fromConfig(cfg.camera);
+  const auto views = generateCandidateViews(predicted, cfg.candidates);
+  PointCloud observed;
+  for (int v : {0, 1}) {  // two captures from one side, as after a first round
+    Transform T = views[v].pose();
+    T.linear() = T.linear() * opticalToBodyRotation();
+    DepthImage depth;
+    LabelImage labels;
+    rc.render(cam, T, &depth, &labels, threads);
+    const SegmentedFrame f = segmentDepth(cam, depth, &labels, T, SegmentationConfig{});
+    observed.insert(observed.end(), f.object_points.begin(), f.object_points.end());
+  }
+  observed = voxelDownsample(observed, cfg.voxel_size);
+  const NbvPlanner planner(cfg);
+  const auto gains = planner.evaluateGains(views, observed, predicted, {});
+  ViewAssignmentProblem base;
+  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> ids;
+  for (const auto& e : gains) {
+    std::vector<std::uint32_t> set;
+    for (const auto& key : e.new_voxels) set.push_back(ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first->second);
+    std::sort(set.begin(), set.end());
+    base.candidate_voxels.push_back(std::move(set));
+  }
+  std::printf("instance: %s at 20 m, %zu candidates, %zu predicted voxels not yet observed\n", mesh_path.c_str(),
+              views.size(), ids.size());
+  std::printf("%-7s %12s %12s %10s %10s %14s %16s %9s\n", "robots", "greedy gain", "optimal gain", "greedy ms",
+              "optimal ms", "B&B nodes", "enumeration ms", "speed-up");
+  double per_leaf_ms = 0.0;
+  for (int n = 2; n <= max_robots; ++n) {
+    ViewAssignmentProblem p = base;
+    // The team starts close together near candidate 0 (as the paper's missions).
+    for (int r = 0; r < n; ++r) {
+      const Eigen::Vector3d start = views[0].position + Eigen::Vector3d(0, 2.0 * r, 0);
+      std::vector<double> row;
+      for (const auto& v : views) row.push_back((v.position - start).norm());
+      p.cost.push_back(row);
+    }
+    const ViewAssignment g = greedyAssignment(p);
+    const ViewAssignment o = solveOptimalAssignment(p, 120.0);
+    double enum_ms = 0.0;
+    std::string how = "measured";
+    const double leaves = std::pow(static_cast<double>(views.size()) + 1.0, n);
+    if (n <= 4) {
+      const ViewAssignment b = bruteForceAssignment(p);
+      enum_ms = b.solve_ms;
+      per_leaf_ms = enum_ms / leaves;
+      if (b.joint_gain != o.joint_gain) std::printf("  (!) enumeration gain %zu differs\n", b.joint_gain);
+    } else {
+      enum_ms = per_leaf_ms * leaves;
+      how = "extrapolated";
+    }
+    std::printf("%-7d %12zu %12zu %10.2f %10.2f %14llu %13.0f %s %8.0fx%s\n", n, g.joint_gain, o.joint_gain, g.solve_ms,
+                o.solve_ms, static_cast<unsigned long long>(o.nodes_expanded), enum_ms,
+                how == "measured" ? "(m)" : "(x)", enum_ms / std::max(o.solve_ms, 1e-3), o.optimal ? "" : "  (budget cut)");
+    std::fflush(stdout);
+  }
+  std::printf("(m) measured, (x) extrapolated from the measured time per enumerated assignment\n");
+  return 0;
+}
