@@ -17,5 +17,6 @@
     <rosparam command="load" file="$(arg config_dir)/mission.yaml"/>
     <param name="num_robots" value="$(arg num_robots)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>
   </node>
 </launch>

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "mapnbv/mapping/point_cloud_io.h"
@@ -42,7 +43,13 @@ class MissionMonitor {
     p.get("mission_timeout", &mission_timeout_);
     p.get("robot_prefix", &prefix_);
     p.get("title", &title_);
+    std::string planner_config;  // only for max_iterations (the progress line's bound)
+    p.get("planner_config", &planner_config);
     p.rejectUnknownKeys();
+    if (!planner_config.empty()) {
+      mapnbv::ConfigReader planner = mapnbv::ConfigReader::fromFile(planner_config);
+      planner.get("max_iterations", &max_iterations_);
+    }
     p.checkRange("num_robots", num_robots_, 1, 1000);
     p.checkPositive("voxel_size_ratio", voxel_ratio_);
     p.checkPositive("coverage_threshold_ratio", coverage_ratio_);
@@ -141,7 +148,31 @@ class MissionMonitor {
     rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
     std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,
                 s.round, s.status.c_str(), last_.points_seen, last_.coverage, last_.cd_l2, team_distance, s.planning_ms);
+    progressLine(i, static_cast<int>(s.round), s.status == "stopped");
     std::fflush(stdout);
+  }
+
+  // One line per round once every robot still in the mission has reported it: robots active,
+  // what the team has, and a bound on the time left (max_iterations rounds at the mean pace).
+  void progressLine(int robot, int round, bool stopped) {
+    auto& reported = reported_[round];
+    reported.insert(robot);
+    if (stopped) stopped_at_.emplace(robot, round);
+    int expected = 0, active = 0;
+    for (int r = 0; r < num_robots_; ++r) {
+      const auto it = stopped_at_.find(r);
+      if (it != stopped_at_.end() && it->second < round) continue;  // gone before this round
+      ++expected;
+      if (it == stopped_at_.end() || it->second > round) ++active;
+    }
+    if (static_cast<int>(reported.size()) < expected || round <= last_summary_round_) return;
+    last_summary_round_ = round;
+    const double elapsed = (ros::WallTime::now() - start_).toSec();
+    const int left = active > 0 ? std::max(0, max_iterations_ - round - 1) : 0;
+    std::printf("== round %d: %d/%d robots active, team points %zu, coverage %.3f, CD-l2 %.5f, %.1f s; at most %d "
+                "rounds left (ETA <= %.0f s)\n",
+                round, active, num_robots_, last_.points_seen, last_.coverage, last_.cd_l2, elapsed, left,
+                elapsed / (round + 1) * left);
   }
 
   void writeFinal(const std::string& outcome) {
@@ -179,6 +210,10 @@ class MissionMonitor {
 
   ros::NodeHandle nh_;
   int num_robots_ = 2;
+  int max_iterations_ = 20;
+  std::map<int, std::set<int>> reported_;  // round -> robots that reported it
+  std::map<int, int> stopped_at_;          // robot -> round of its stop
+  int last_summary_round_ = -1;
   double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, mission_timeout_ = 600.0;
   std::string results_dir_, prefix_ = "robot_", title_ = "MAP-NBV mission";
   std::vector<RobotRecord> robots_;

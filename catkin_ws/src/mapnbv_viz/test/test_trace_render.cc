@@ -308,3 +308,41 @@ TEST(TraceRender, CommandLinePrintsOneLinePerImage) {
   cleanUp(dir);
 }
 #endif
+
+// Saved clouds (no trace): two files render in the first two palette colours where projected.
+TEST(RenderClouds, TwoSavedCloudsInTheirPaletteColoursWhereProjected) {
+  const fs::path dir = fs::temp_directory_path() / ("mapnbv_render_clouds_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  PointCloud a, b;  // two dense slabs side by side along x
+  for (int i = 0; i < 150; ++i)  // 2 cm apart: no gaps between 2-pixel points at this scale
+    for (int j = 0; j < 150; ++j) {
+      a.emplace_back(-3.0f + 0.02f * i, -1.5f + 0.02f * j, 0.0f);
+      b.emplace_back(0.5f + 0.02f * i, -1.5f + 0.02f * j, 0.0f);
+    }
+  writePly((dir / "a.ply").string(), a);
+  writePly((dir / "b.ply").string(), b);
+  const std::string cmd = std::string(MAPNBV_RENDER_CLOUDS_BIN) + " " + (dir / "a.ply").string() + " " +
+                          (dir / "b.ply").string() + " --out " + (dir / "out").string() + " --views top --size 400x300";
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
+  const cv::Mat img = cv::imread((dir / "out" / "clouds_top.png").string());
+  ASSERT_EQ(img.cols, 400);
+  ASSERT_EQ(img.rows, 300);
+  Eigen::AlignedBox3d box;
+  for (const auto* c : {&a, &b})
+    for (const auto& p : *c) box.extend(p.cast<double>());
+  const RenderCamera cam = fitCamera(ViewKind::kTop, box, 400, 300);
+  auto colourAt = [&](const Eigen::Vector3d& w) {
+    const Eigen::Vector2d px = cam.project(w);
+    const cv::Vec3b bgr = img.at<cv::Vec3b>(static_cast<int>(px.y()), static_cast<int>(px.x()));
+    return Eigen::Vector3f(bgr[2] / 255.f, bgr[1] / 255.f, bgr[0] / 255.f);
+  };
+  const Rgb c0 = robotColour(0), c1 = robotColour(1);
+  EXPECT_NEAR((colourAt({-1.5, 0.0, 0.0}) - Eigen::Vector3f(c0.r, c0.g, c0.b)).norm(), 0.0f, 0.05f);
+  EXPECT_NEAR((colourAt({2.0, 0.0, 0.0}) - Eigen::Vector3f(c1.r, c1.g, c1.b)).norm(), 0.0f, 0.05f);
+  // A missing file is an error naming it, exit status 1.
+  const std::string bad = std::string(MAPNBV_RENDER_CLOUDS_BIN) + " " + (dir / "nope.ply").string() + " --out " +
+                          (dir / "out2").string() + " 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 1);
+  fs::remove_all(dir);
+}
