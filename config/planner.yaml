@@ -15,6 +15,7 @@ planner:
   distance: path          # path: RRT-Connect through the OctoMap | euclidean (free-floating cameras)
   discard_free_space_predictions: true  # predicted points in known-free space are refuted: no gain
   candidates:
+    type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap (candidate_views.h)
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
   visibility:

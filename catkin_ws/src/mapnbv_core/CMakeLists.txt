@@ -83,12 +83,12 @@ target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
 foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate
-    benchmark_assignment)
+    benchmark_assignment view_space_ceiling)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
 endforeach()
-foreach(tool run_mission evaluate)
+foreach(tool run_mission evaluate view_space_ceiling)
   target_compile_definitions(mapnbv_${tool} PRIVATE
     MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config"
     MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
@@ -103,7 +103,7 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
-  test_view_assignment test_frontier)
+  test_view_assignment test_frontier test_view_spaces)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

@@ -143,3 +143,26 @@ TEST(GroundTruth, ExteriorFilterDropsBuriedSurfaces) {
   for (const auto& p : kept) ASSERT_GT(p.cwiseAbs().maxCoeff(), 1.5f);  // only the outer box
   EXPECT_NEAR(static_cast<double>(kept.size()) / s.size(), 96.0 / 120.0, 0.03);  // 96 of 120 m^2 outside
 }
+
+// Pitched views: the camera gimbal takes the last waypoint's pitch, in both motion modes, and a
+// camera above the box looking down sees its top, which a level camera at that height cannot.
+TEST(Simulator, GimbalPitchFromTheLastWaypointLooksDownAtTheRoof) {
+  for (const char* mode : {"teleport", "fly"}) {
+    SimulatorConfig cfg = boxConfig(std::string("sim_gimbal_") + mode);
+    cfg.motion_mode = mode;
+    Simulator sim(cfg);
+    const Eigen::Vector3d above(-3, 0, 8);  // 6 m above the box's top, beside it
+    sim.followPath(0, {Waypoint{above, 0.0, 0.0}});
+    for (int i = 0; i < 2000 && sim.robot(0).moving; ++i) sim.step();
+    const Capture level = sim.capture(0);
+    sim.followPath(0, {Waypoint{above, 0.0, 0.9}});  // same place, gimbal 0.9 rad down
+    for (int i = 0; i < 2000 && sim.robot(0).moving; ++i) sim.step();
+    const Capture pitched = sim.capture(0);
+    EXPECT_NEAR(sim.robot(0).gimbal_pitch, 0.9, 1e-12) << mode;
+    const Eigen::Vector3d axis = pitched.T_world_camera.linear().col(2);  // optical z
+    EXPECT_NEAR(std::asin(-axis.z()), 0.9, 1e-9) << mode;
+    EXPECT_EQ(countLabel(level, Label::kTarget), 0) << mode;  // looks over the box
+    EXPECT_GT(countLabel(pitched, Label::kTarget), 50) << mode;
+    EXPECT_THROW(sim.followPath(0, {Waypoint{above, 0.0, 2.0}}), std::invalid_argument);
+  }
+}

@@ -444,8 +444,9 @@ class PlannerNodelet : public nodelet::Nodelet {
       geometry_msgs::PoseStamped ps;
       ps.header = path.header;
       // Face along the flight until the last waypoint, which takes the view's yaw.
-      const double yaw = i + 1 == w.size() ? e.view.yaw : mapnbv::yawFacing(w[i - 1], w[i]);
-      ps.pose = toPose(mapnbv::poseFromXYZYaw(w[i], yaw));
+      const bool last = i + 1 == w.size();
+      const double yaw = last ? e.view.yaw : mapnbv::yawFacing(w[i - 1], w[i]);
+      ps.pose = toPose(mapnbv::poseFromXYZYaw(w[i], yaw, last ? e.view.pitch : 0.0));  // pitch: the camera gimbal
       path.poses.push_back(ps);
     }
     if (path.poses.empty()) {

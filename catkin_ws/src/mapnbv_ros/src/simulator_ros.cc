@@ -149,6 +149,9 @@ bool SimulatorRos::toWaypoint(const geometry_msgs::PoseStamped& p, const std::st
     const mapnbv::Transform t = fromPose(p.pose, what);
     w->position = t.translation();
     w->yaw = mapnbv::yawOf(t);
+    // A pitched goal orientation (pitched view spaces) points the camera gimbal; the body stays level.
+    const Eigen::Vector3d x = t.linear().col(0);
+    w->pitch = std::atan2(-x.z(), x.head<2>().norm());
   } catch (const mapnbv::InputError& e) {
     ROS_ERROR("simulator: %s; ignored", e.what());
     return false;

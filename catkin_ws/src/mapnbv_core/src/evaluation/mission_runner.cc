@@ -231,8 +231,9 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
           const auto& w = p.path.waypoints;
           // As the planner nodelet: face along the flight, the view's yaw at the end.
           for (size_t k = 1; k < w.size(); ++k)
-            path.push_back(Waypoint{w[k], k + 1 == w.size() ? p.view.yaw : yawFacing(w[k - 1], w[k])});
-          if (path.empty()) path.push_back({p.view.position, p.view.yaw});
+            path.push_back(Waypoint{w[k], k + 1 == w.size() ? p.view.yaw : yawFacing(w[k - 1], w[k]),
+                                    k + 1 == w.size() ? p.view.pitch : 0.0});
+          if (path.empty()) path.push_back({p.view.position, p.view.yaw, p.view.pitch});
           if (trace_) {
             std::vector<Eigen::Vector3d> flown{sim_.robot(p.robot).pose.translation()};
             for (const auto& wp : path) flown.push_back(wp.position);

@@ -1,8 +1,12 @@
 #include "mapnbv/planning/candidate_views.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "mapnbv/common/errors.h"
+#include "mapnbv/common/registry.h"
 #include "mapnbv/common/transforms.h"
 
 namespace mapnbv {
@@ -11,6 +15,7 @@ Transform CandidateView::pose() const { return poseFromXYZYaw(position, yaw, pit
 
 CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   CandidateViewConfig c;
+  r.get("type", &c.type);
   r.get("step_deg", &c.step_deg);
   std::vector<std::vector<double>> rings;
   r.get("rings", &rings);  // [[height_offset_of_z_range, radius_of_d_max], ...]
@@ -23,38 +28,212 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
     }
     if (c.rings.empty()) r.fail("rings", "expected at least one ring");
   }
+  r.get("cap_height_of_d_max", &c.cap_height_of_d_max);
+  r.get("cap_radius_of_d_max", &c.cap_radius_of_d_max);
+  r.get("cap_step_deg", &c.cap_step_deg);
+  r.get("standoff_of_d_max", &c.standoff_of_d_max);
+  r.get("max_pitch_deg", &c.max_pitch_deg);
+  r.get("safety_distance", &c.safety_distance);
+  r.get("min_height", &c.min_height);
+  r.get("ground_height", &c.ground_height);
   if (!(c.step_deg > 0.0 && c.step_deg <= 360.0)) r.fail("step_deg", "expected a step in (0, 360] degrees");
+  if (!(c.cap_step_deg > 0.0 && c.cap_step_deg <= 360.0)) r.fail("cap_step_deg", "expected a step in (0, 360] degrees");
+  r.checkNonNegative("cap_height_of_d_max", c.cap_height_of_d_max);
+  r.checkNonNegative("cap_radius_of_d_max", c.cap_radius_of_d_max);
+  r.checkPositive("standoff_of_d_max", c.standoff_of_d_max);
+  r.checkRange("max_pitch_deg", c.max_pitch_deg, 0.0, 90.0);
+  r.checkNonNegative("safety_distance", c.safety_distance);
+  r.checkOneOf("type", c.type, viewSpaceTypes());
   return c;
 }
 
-std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config) {
-  if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
+namespace {
+
+// What every view space places its views by.
+struct ObjectFrame {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double zmin = 1e300, zmax = -1e300;
+  double zmin = 0.0, zmax = 0.0, d_max = 0.0;
+  Eigen::Vector2d axis_major = Eigen::Vector2d::UnitX(), axis_minor = Eigen::Vector2d::UnitY();
+  double half_major = 0.0, half_minor = 0.0;  // footprint half-extents along the axes
+  Eigen::Vector2d footprint_centre = Eigen::Vector2d::Zero();
+};
+
+ObjectFrame objectFrame(const PointCloud& predicted) {
+  ObjectFrame f;
+  f.zmin = 1e300;
+  f.zmax = -1e300;
   for (const auto& p : predicted) {
-    centre += p.cast<double>();
-    zmin = std::min(zmin, static_cast<double>(p.z()));
-    zmax = std::max(zmax, static_cast<double>(p.z()));
+    f.centre += p.cast<double>();
+    f.zmin = std::min(f.zmin, static_cast<double>(p.z()));
+    f.zmax = std::max(f.zmax, static_cast<double>(p.z()));
   }
-  centre /= static_cast<double>(predicted.size());
-  double d_max = 0.0;
-  for (const auto& p : predicted) d_max = std::max(d_max, (p.cast<double>() - centre).norm());
-  const double z_range = zmax - zmin;
-  const int steps = std::max(1, static_cast<int>(std::lround(360.0 / config.step_deg)));
-  std::vector<CandidateView> views;
-  views.reserve(config.rings.size() * steps);
-  for (const auto& ring : config.rings) {
-    const double radius = ring.radius_of_d_max * d_max;
-    const double z = centre.z() + ring.height_offset_of_z_range * z_range;
-    for (int k = 0; k < steps; ++k) {
-      const double az = 2.0 * M_PI * k / steps;
+  f.centre /= static_cast<double>(predicted.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : predicted) {
+    f.d_max = std::max(f.d_max, (p.cast<double>() - f.centre).norm());
+    const Eigen::Vector2d d = p.head<2>().cast<double>() - f.centre.head<2>();
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  f.axis_major = eig.eigenvectors().col(1).normalized();
+  f.axis_minor = Eigen::Vector2d(-f.axis_major.y(), f.axis_major.x());
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (const auto& p : predicted) {
+    const Eigen::Vector2d d = p.head<2>().cast<double>() - f.centre.head<2>();
+    const double u[2] = {d.dot(f.axis_major), d.dot(f.axis_minor)};
+    for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], u[i]), hi[i] = std::max(hi[i], u[i]);
+  }
+  f.footprint_centre = f.centre.head<2>() + f.axis_major * 0.5 * (lo[0] + hi[0]) + f.axis_minor * 0.5 * (lo[1] + hi[1]);
+  f.half_major = 0.5 * (hi[0] - lo[0]);
+  f.half_minor = 0.5 * (hi[1] - lo[1]);
+  return f;
+}
+
+double pitchTowards(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double max_pitch) {
+  const double horizontal = (to - from).head<2>().norm();
+  const double pitch = std::atan2(from.z() - to.z(), horizontal);  // > 0: target below, look down
+  return std::clamp(pitch, -max_pitch, max_pitch);
+}
+
+class ViewSpace {
+ public:
+  using Config = CandidateViewConfig;
+  explicit ViewSpace(const CandidateViewConfig& c) : c_(c) {}
+  virtual ~ViewSpace() = default;
+  virtual std::vector<CandidateView> generate(const ObjectFrame& f) const = 0;
+
+ protected:
+  int steps(double step_deg) const { return std::max(1, static_cast<int>(std::lround(360.0 / step_deg))); }
+  // The paper's circles; `pitched`: each view looks at the centre.
+  std::vector<CandidateView> rings(const ObjectFrame& f, bool pitched) const {
+    std::vector<CandidateView> views;
+    const int n = steps(c_.step_deg);
+    for (const auto& ring : c_.rings) {
+      const double radius = ring.radius_of_d_max * f.d_max;
+      const double z = f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin);
+      for (int k = 0; k < n; ++k) {
+        const double az = 2.0 * M_PI * k / n;
+        CandidateView v;
+        v.position = Eigen::Vector3d(f.centre.x() + radius * std::cos(az), f.centre.y() + radius * std::sin(az), z);
+        v.yaw = yawFacing(v.position, f.centre);
+        if (pitched) v.pitch = pitchTowards(v.position, f.centre, c_.max_pitch_deg * M_PI / 180.0);
+        views.push_back(v);
+      }
+    }
+    return views;
+  }
+  // A ring above the object's top looking down at the centre, and one view straight above.
+  std::vector<CandidateView> cap(const ObjectFrame& f) const {
+    std::vector<CandidateView> views;
+    const double z = f.zmax + c_.cap_height_of_d_max * f.d_max;
+    const double radius = c_.cap_radius_of_d_max * f.d_max;
+    const int n = steps(c_.cap_step_deg);
+    for (int k = 0; radius > 0.0 && k < n; ++k) {
+      const double az = 2.0 * M_PI * (k + 0.5) / n;
       CandidateView v;
-      v.position = Eigen::Vector3d(centre.x() + radius * std::cos(az), centre.y() + radius * std::sin(az), z);
-      v.yaw = yawFacing(v.position, centre);
+      v.position = Eigen::Vector3d(f.centre.x() + radius * std::cos(az), f.centre.y() + radius * std::sin(az), z);
+      v.yaw = yawFacing(v.position, f.centre);
+      v.pitch = pitchTowards(v.position, f.centre, c_.max_pitch_deg * M_PI / 180.0);
       views.push_back(v);
     }
+    CandidateView top;
+    top.position = Eigen::Vector3d(f.centre.x(), f.centre.y(), z);
+    top.yaw = std::atan2(f.axis_major.y(), f.axis_major.x());
+    top.pitch = M_PI / 2;  // straight down
+    views.push_back(top);
+    return views;
   }
-  return views;
+  CandidateViewConfig c_;
+};
+
+class PaperViewSpace : public ViewSpace {
+ public:
+  using ViewSpace::ViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override { return rings(f, false); }
+};
+
+class PitchedViewSpace : public ViewSpace {
+ public:
+  using ViewSpace::ViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override { return rings(f, true); }
+};
+
+class PitchedCapViewSpace : public ViewSpace {
+ public:
+  using ViewSpace::ViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    auto views = rings(f, true);
+    const auto top = cap(f);
+    views.insert(views.end(), top.begin(), top.end());
+    return views;
+  }
+};
+
+// Ellipses around the footprint: a train or a ship is seen from a similar distance along its
+// whole length instead of from 1.2-1.5 d_max off its centre.
+class EllipseCapViewSpace : public ViewSpace {
+ public:
+  using ViewSpace::ViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    std::vector<CandidateView> views;
+    const double s = c_.standoff_of_d_max * f.d_max;
+    const double a = f.half_major + s, b = f.half_minor + s;
+    // Equal arc length: sample the ellipse finely and walk its perimeter.
+    const int fine = 2048;
+    std::vector<double> arc(fine + 1, 0.0);
+    auto point = [&](double t) { return Eigen::Vector2d(a * std::cos(t), b * std::sin(t)); };
+    for (int i = 1; i <= fine; ++i)
+      arc[i] = arc[i - 1] + (point(2 * M_PI * i / fine) - point(2 * M_PI * (i - 1) / fine)).norm();
+    const int n = steps(c_.step_deg);
+    for (const auto& ring : c_.rings) {
+      const double z = f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin);
+      for (int k = 0; k < n; ++k) {
+        const double target = arc[fine] * k / n;
+        const int i = static_cast<int>(std::lower_bound(arc.begin(), arc.end(), target) - arc.begin());
+        const double t = 2 * M_PI * std::min(i, fine) / fine;
+        const Eigen::Vector2d local = point(t);
+        const Eigen::Vector2d normal_in = -Eigen::Vector2d(std::cos(t) / a, std::sin(t) / b).normalized();
+        CandidateView v;
+        const Eigen::Vector2d xy = f.footprint_centre + f.axis_major * local.x() + f.axis_minor * local.y();
+        v.position = Eigen::Vector3d(xy.x(), xy.y(), z);
+        const Eigen::Vector2d dir = f.axis_major * normal_in.x() + f.axis_minor * normal_in.y();
+        v.yaw = std::atan2(dir.y(), dir.x());
+        // Look at the object's mid-height where the view faces it.
+        const Eigen::Vector3d aim(xy.x() + dir.x() * s, xy.y() + dir.y() * s, f.centre.z());
+        v.pitch = pitchTowards(v.position, aim, c_.max_pitch_deg * M_PI / 180.0);
+        views.push_back(v);
+      }
+    }
+    const auto top = cap(f);
+    views.insert(views.end(), top.begin(), top.end());
+    return views;
+  }
+};
+
+}  // namespace
+
+MAPNBV_REGISTER(ViewSpace, PaperViewSpace, "paper");
+MAPNBV_REGISTER(ViewSpace, PitchedViewSpace, "pitched");
+MAPNBV_REGISTER(ViewSpace, PitchedCapViewSpace, "pitched_cap");
+MAPNBV_REGISTER(ViewSpace, EllipseCapViewSpace, "ellipse_cap");
+
+std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
+
+std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config) {
+  if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
+  const ObjectFrame frame = objectFrame(predicted);
+  const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
+  std::vector<CandidateView> all = space->generate(frame), kept;
+  kept.reserve(all.size());
+  const double safety2 = config.safety_distance * config.safety_distance;
+  for (const auto& v : all) {
+    if (v.position.z() < config.ground_height + config.min_height) continue;  // below the ground
+    bool too_close = false;
+    for (size_t i = 0; config.safety_distance > 0.0 && i < predicted.size() && !too_close; ++i)
+      too_close = (predicted[i].cast<double>() - v.position).squaredNorm() < safety2;
+    if (!too_close) kept.push_back(v);
+  }
+  return kept;
 }
 
 }  // namespace mapnbv

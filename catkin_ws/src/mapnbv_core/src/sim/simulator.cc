@@ -117,10 +117,12 @@ void Simulator::followPath(int id, const std::vector<Waypoint>& path) {
   checkId(id);
   if (path.empty()) return;
   for (const auto& w : path)
-    if (!w.position.allFinite() || !std::isfinite(w.yaw)) throw std::invalid_argument("path has a non-finite waypoint");
+    if (!w.position.allFinite() || !std::isfinite(w.yaw) || !std::isfinite(w.pitch) || std::abs(w.pitch) > M_PI / 2)
+      throw std::invalid_argument("path has a non-finite waypoint or a gimbal pitch beyond +-90 degrees");
   if (config_.motion_mode == "teleport") {
     RobotStatus& r = robots_[id];
     r.pose = poseFromXYZYaw(path.back().position, path.back().yaw);
+    r.gimbal_pitch = path.back().pitch;
     r.moving = true;  // arrives at the next step()
     motions_[id].path.clear();
     motions_[id].next = 0;
@@ -155,6 +157,7 @@ std::vector<int> Simulator::step() {
       if (dist <= budget) {
         p = w.position;
         yaw = w.yaw;
+        r.gimbal_pitch = w.pitch;
         budget -= dist;
         ++m.next;
       } else {
@@ -184,7 +187,7 @@ Capture Simulator::capture(int id) {
   c.sequence = r.captures++;
   c.stamp = time_;
   c.T_world_base = r.pose;
-  c.T_world_camera = r.pose * T_base_camera_;
+  c.T_world_camera = r.pose * Transform(Eigen::AngleAxisd(r.gimbal_pitch, Eigen::Vector3d::UnitY())) * T_base_camera_;
   if (scene_->insideGeometry(c.T_world_camera.translation())) {
     // A camera inside a solid sees nothing useful: an empty (all-invalid) frame, not a crash.
     c.inside_geometry = true;

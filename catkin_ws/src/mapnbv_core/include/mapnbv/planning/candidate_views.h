@@ -1,8 +1,18 @@
 #pragma once
-// Candidate views (paper Section IV, "generateCandidatePoses"): circles around the centre of the
-// predicted cloud. One circle at the centre's height with radius 1.5 * d_max, two at
-// +/- 0.25 * z-range with radius 1.2 * d_max (d_max = largest distance of a predicted point from
-// the centre), views every 30 degrees, yaw facing the centre, no roll or pitch.
+// Candidate views around the predicted cloud, from a view space chosen by `type:`:
+//   paper        the paper's (Section IV, "generateCandidatePoses"): one circle at the centre's
+//                height with radius 1.5 * d_max, two at +/- 0.25 * z-range with radius
+//                1.2 * d_max (d_max = largest distance of a predicted point from the centre),
+//                views every 30 degrees, yaw facing the centre, no roll or pitch
+//   pitched      the same rings, each view pitched to look at the predicted centre
+//   pitched_cap  pitched rings plus a cap: a ring above the object's top looking down at the
+//                centre, and one view straight above
+//   ellipse_cap  shape-following rings: ellipses around the predicted footprint (its principal
+//                axes) grown by a stand-off, views facing the footprint's inward normal and
+//                pitched to the centre, so elongated objects are seen from a similar distance
+//                along their length; plus the cap
+// Views below the ground (ground_height + min_height) or closer than safety_distance to a
+// predicted point are discarded (both off in the paper's setup).
 #include <vector>
 
 #include "mapnbv/common/config_reader.h"
@@ -23,11 +33,27 @@ struct CandidateRing {
 };
 
 struct CandidateViewConfig {
+  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap
   std::vector<CandidateRing> rings = {{0.0, 1.5}, {0.25, 1.2}, {-0.25, 1.2}};
   double step_deg = 30.0;
+  // Cap (pitched_cap, ellipse_cap): a ring cap_height_of_d_max * d_max above the object's top
+  // with radius cap_radius_of_d_max * d_max, views every cap_step_deg, plus one straight above.
+  double cap_height_of_d_max = 0.6;
+  double cap_radius_of_d_max = 0.6;
+  double cap_step_deg = 60.0;
+  // Ellipse rings (ellipse_cap): footprint half-extents plus standoff_of_d_max * d_max; ring
+  // heights from `rings` (their radius factors are not used).
+  double standoff_of_d_max = 0.6;
+  double max_pitch_deg = 80.0;       // pitched views: |pitch| at most this (cap: the top view is 90)
+  double safety_distance = 0.0;      // metres to the nearest predicted point; 0: no check
+  double min_height = -1e9;          // metres above ground_height; default: no ground check
+  double ground_height = 0.0;
 
   static CandidateViewConfig fromConfig(ConfigReader& reader);
 };
+
+// Names of the registered view spaces.
+std::vector<std::string> viewSpaceTypes();
 
 // Views on the configured rings around `predicted` (throws InputError on an empty cloud).
 std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config);

@@ -44,8 +44,9 @@ struct TeamStrategyConfig {
   double assignment_time_budget = 60.0;  // s per centralized optimal assignment; <= 0: no limit
   std::uint64_t seed = 1;                // random strategy
 
-  // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map). The planner and
-  // predictor come from their own YAML files; the caller rejects unknown keys.
+  // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
+  // candidates sub-map replacing the planner's: candidate_views.h). The planner and predictor
+  // come from their own YAML files (read them first); the caller rejects unknown keys.
   void readStrategyKeys(ConfigReader& reader);
 };
 

@@ -47,6 +47,7 @@ struct SimulatorConfig {
 struct Waypoint {
   Eigen::Vector3d position;
   double yaw;
+  double pitch = 0.0;  // rad, gimbal (> 0 looks down); the camera takes it on arrival at the waypoint
 };
 
 struct Capture {
@@ -64,6 +65,7 @@ struct RobotStatus {
   Transform pose = Transform::Identity();
   double distance_flown = 0.0;
   bool moving = false;
+  double gimbal_pitch = 0.0;  // rad, added to the camera mount's pitch (pitched view spaces)
   std::uint64_t captures = 0;
   std::uint64_t collisions = 0;  // flight segments that crossed geometry
 };

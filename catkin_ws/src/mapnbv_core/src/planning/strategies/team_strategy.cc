@@ -11,6 +11,11 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
   ConfigReader f = r.child("frontier");
   frontier = FrontierConfig::fromConfig(f);
   f.rejectUnknownKeys();
+  if (r.has("view_space")) {  // replaces the planner's candidate view space for this strategy
+    ConfigReader v = r.child("view_space");
+    planner.candidates = CandidateViewConfig::fromConfig(v);
+    v.rejectUnknownKeys();
+  }
   const auto known = TeamStrategy::types();
   r.checkOneOf("type", type, known);
 }

@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mapnbv/common/errors.h"
+#include "mapnbv/common/transforms.h"
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/sim/ray_caster.h"
+#include "mapnbv/sim/surface_sampling.h"
+#include "test_helpers.h"
+
+using namespace mapnbv;
+
+namespace {
+// Fraction of `targets` that some view of `views` sees: in the camera's view and not occluded
+// (exact ray casting against the mesh).
+double fractionSeen(const RayCaster& rc, const CameraModel& cam, const NbvPlanner& planner,
+                    const std::vector<CandidateView>& views, const PointCloud& targets) {
+  std::vector<char> seen(targets.size(), 0);
+  for (const auto& v : views) {
+    const Transform T = planner.cameraPose(v);
+    const Eigen::Vector3f c = T.translation().cast<float>();
+    std::vector<Eigen::Vector3f> origins, dirs;
+    std::vector<int> idx;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const Eigen::Vector3f local = (T.inverse() * targets[i].cast<double>()).cast<float>();
+      if (!cam.inView(local)) continue;
+      origins.push_back(c);
+      dirs.push_back(targets[i] - c);
+      idx.push_back(static_cast<int>(i));
+    }
+    std::vector<RayHit> hits;
+    rc.castRays(origins, dirs, 1.0f, &hits);
+    for (size_t k = 0; k < idx.size(); ++k)
+      if (!(hits[k].distance < 0.999f)) seen[idx[k]] = 1;  // nothing in front of the target
+  }
+  return std::count(seen.begin(), seen.end(), 1) / static_cast<double>(targets.size());
+}
+
+CandidateViewConfig spaceOf(const std::string& type) {
+  CandidateViewConfig c;
+  c.type = type;
+  return c;
+}
+}  // namespace
+
+TEST(ViewSpaces, PitchedCameraProjectionRoundTrip) {
+  const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, M_PI / 2, 0.2, 80.0);
+  NbvPlannerConfig pc;
+  const NbvPlanner planner(pc);
+  CandidateView v;
+  v.position = Eigen::Vector3d(0, 0, 10);
+  v.yaw = 0.3;
+  v.pitch = 0.6;  // looking down
+  const Transform T = planner.cameraPose(v);
+  // The optical axis points along the view's yaw, tilted down by its pitch.
+  const Eigen::Vector3d axis = T.linear().col(2);
+  EXPECT_NEAR(std::asin(-axis.z()), 0.6, 1e-9);
+  EXPECT_NEAR(std::atan2(axis.y(), axis.x()), 0.3, 1e-9);
+  // World point -> pixel -> back-projection at its depth -> the same point.
+  const Eigen::Vector3d p = v.position + 12.0 * axis + Eigen::Vector3d(1.0, -2.0, 0.5);
+  const Eigen::Vector3f local = (T.inverse() * p).cast<float>();
+  double u = 0, w = 0;
+  ASSERT_TRUE(cam.project(local, &u, &w));
+  const Eigen::Vector3d back = T * cam.backProject(u, w, local.z()).cast<double>();
+  EXPECT_LT((back - p).norm(), 1e-4);
+}
+
+TEST(ViewSpaces, ACapSeesAFlatRoofThatThePaperRingsCannot) {
+  // A flat-roofed hall; the roof is its top face.
+  const TriangleMesh hall = test::box({-10, -5, 0}, {10, 5, 4});
+  RayCaster rc;
+  rc.addMesh(hall, Label::kTarget);
+  rc.commit();
+  const PointCloud surface = sampleSurface(hall, 6000, 3);
+  PointCloud roof;
+  for (const auto& p : surface)
+    if (p.z() > 3.99f) roof.push_back(p + Eigen::Vector3f(0, 0, 0.01f));  // just above the face
+  ASSERT_GT(roof.size(), 100u);
+  const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, M_PI / 2, 0.2, 80.0);
+  const NbvPlanner planner{NbvPlannerConfig{}};
+  const double paper = fractionSeen(rc, cam, planner, generateCandidateViews(surface, spaceOf("paper")), roof);
+  const double cap = fractionSeen(rc, cam, planner, generateCandidateViews(surface, spaceOf("pitched_cap")), roof);
+  const double ellipse = fractionSeen(rc, cam, planner, generateCandidateViews(surface, spaceOf("ellipse_cap")), roof);
+  EXPECT_LT(paper, 0.05);  // horizontal views from below the roof line: only grazing edge samples
+  EXPECT_GT(cap, 0.9);
+  EXPECT_GT(ellipse, 0.9);
+}
+
+TEST(ViewSpaces, EllipseRingsKeepAConstantStandOffFromALongBox) {
+  const TriangleMesh train = test::box({-20, -1.5, 0}, {20, 1.5, 4});
+  const PointCloud surface = sampleSurface(train, 8000, 5);
+  auto standoffs = [&](const std::string& type) {
+    std::vector<double> d;
+    for (const auto& v : generateCandidateViews(surface, spaceOf(type))) {
+      if (v.pitch > 1.5) continue;  // the view straight above
+      if (v.position.z() > 4.5) continue;  // cap ring: above the roof
+      const double dx = std::max(0.0, std::abs(v.position.x()) - 20.0), dy = std::max(0.0, std::abs(v.position.y()) - 1.5);
+      d.push_back(std::hypot(dx, dy));  // horizontal distance to the box
+    }
+    return d;
+  };
+  const auto paper = standoffs("paper"), ellipse = standoffs("ellipse_cap");
+  ASSERT_FALSE(ellipse.empty());
+  const auto [pmin, pmax] = std::minmax_element(paper.begin(), paper.end());
+  const auto [emin, emax] = std::minmax_element(ellipse.begin(), ellipse.end());
+  EXPECT_GT(*pmax / *pmin, 3.0);   // circles: far from the sides, close to the ends
+  EXPECT_LT(*emax / *emin, 1.45);  // ellipses: about the same distance all along
+  EXPECT_GT(*emin, 0.5 * 0.6 * 20.0);
+}
+
+TEST(ViewSpaces, ViewsBelowTheGroundOrTooCloseAreDiscarded) {
+  const TriangleMesh hall = test::box({-10, -5, 0}, {10, 5, 4});
+  const PointCloud surface = sampleSurface(hall, 4000, 7);
+  CandidateViewConfig c = spaceOf("pitched_cap");
+  const auto all = generateCandidateViews(surface, c);
+  c.ground_height = 0.0;
+  c.min_height = 1.5;  // the low ring sits at 2 - 0.25 * 4 = 1 m
+  const auto above = generateCandidateViews(surface, c);
+  EXPECT_LT(above.size(), all.size());
+  for (const auto& v : above) EXPECT_GE(v.position.z(), 1.5);
+  c.min_height = -1e9;
+  c.safety_distance = 9.0;  // the closest ring views stand 1.2 * d_max minus the half-width off
+  const auto safe = generateCandidateViews(surface, c);
+  EXPECT_LT(safe.size(), all.size());
+  EXPECT_GT(safe.size(), 0u);
+  for (const auto& v : safe)
+    for (const auto& p : surface) ASSERT_GE((p.cast<double>() - v.position).norm(), 9.0 - 1e-9);
+}
+
+TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {
+  const TriangleMesh hall = test::box({-10, -5, 0}, {10, 5, 4});
+  const PointCloud surface = sampleSurface(hall, 2000, 9);
+  const auto paper = generateCandidateViews(surface, spaceOf("paper"));
+  ASSERT_EQ(paper.size(), 36u);
+  for (const auto& v : paper) EXPECT_EQ(v.pitch, 0.0);
+  const auto pitched = generateCandidateViews(surface, spaceOf("pitched"));
+  ASSERT_EQ(pitched.size(), 36u);
+  for (size_t k = 0; k < 36; ++k) EXPECT_LT((paper[k].position - pitched[k].position).norm(), 1e-9);
+  EXPECT_TRUE(std::any_of(pitched.begin(), pitched.end(), [](const CandidateView& v) { return v.pitch > 0.05; }));
+  EXPECT_THROW(generateCandidateViews(surface, spaceOf("pitched-cap")), InputError);
+  const auto types = viewSpaceTypes();
+  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap"})
+    EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
+}
