@@ -10,15 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <unordered_map>
 
-#include "mapnbv/common/transforms.h"
+#include "benchmark_scene.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/view_assignment.h"
-#include "mapnbv/sensing/depth_segmentation.h"
-#include "mapnbv/sim/mesh_io.h"
-#include "mapnbv/sim/ray_caster.h"
-#include "mapnbv/sim/surface_sampling.h"
 
 using namespace mapnbv;
 
@@ -36,44 +31,20 @@ int main(int argc, char** argv) {
     }
   }
   omp_set_num_threads(threads);
-  TriangleMesh mesh = loadMesh(mesh_path);
-  MeshPlacement place;
-  place.size = 20.0;
-  place.position = Eigen::Vector3d(0, 0, 2);
-  placeMesh(place, mesh_path, &mesh);
-  RayCaster rc;
-  rc.addMesh(mesh, Label::kTarget);
-  rc.commit();
-  const PointCloud predicted = sampleSurface(mesh, points, 1);
   NbvPlannerConfig cfg;
   cfg.voxel_size = 0.2;
   cfg.visibility.point_spacing = 0.2;
   cfg.threads = threads;
-  const CameraModel cam = CameraModel::fromConfig(cfg.camera);
-  const auto views = generateCandidateViews(predicted, cfg.candidates);
-  PointCloud observed;
-  for (int v : {0, 1}) {  // two captures from one side, as after a first round
-    Transform T = views[v].pose();
-    T.linear() = T.linear() * opticalToBodyRotation();
-    DepthImage depth;
-    LabelImage labels;
-    rc.render(cam, T, &depth, &labels, threads);
-    const SegmentedFrame f = segmentDepth(cam, depth, &labels, T, SegmentationConfig{});
-    observed.insert(observed.end(), f.object_points.begin(), f.object_points.end());
-  }
-  observed = voxelDownsample(observed, cfg.voxel_size);
+  BenchmarkScene scene;
+  makeBenchmarkScene(mesh_path, points, cfg, threads, &scene);
+  const auto& views = scene.views;
   const NbvPlanner planner(cfg);
-  const auto gains = planner.evaluateGains(views, observed, predicted, {});
+  const auto gains = planner.evaluateGains(views, scene.observed, scene.predicted, {});
   ViewAssignmentProblem base;
-  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> ids;
-  for (const auto& e : gains) {
-    std::vector<std::uint32_t> set;
-    for (const auto& key : e.new_voxels) set.push_back(ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first->second);
-    std::sort(set.begin(), set.end());
-    base.candidate_voxels.push_back(std::move(set));
-  }
+  std::size_t distinct = 0;
+  base.candidate_voxels = candidateVoxelSets(gains, &distinct);
   std::printf("instance: %s at 20 m, %zu candidates, %zu predicted voxels not yet observed\n", mesh_path.c_str(),
-              views.size(), ids.size());
+              views.size(), distinct);
   std::printf("%-7s %12s %12s %10s %10s %14s %16s %9s\n", "robots", "greedy gain", "optimal gain", "greedy ms",
               "optimal ms", "B&B nodes", "enumeration ms", "speed-up");
   double per_leaf_ms = 0.0;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmark_scene.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/planning/nbv_planner.h"
@@ -43,18 +44,6 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--zbuffer-scale")) zbuffer_scale = std::atof(argv[i + 1]);
   }
   omp_set_num_threads(threads);
-  TriangleMesh mesh = loadMesh(mesh_path);
-  MeshPlacement place;
-  place.size = 20.0;
-  place.position = Eigen::Vector3d(0, 0, 2);
-  placeMesh(place, mesh_path, &mesh);
-  RayCaster rc;
-  rc.addMesh(mesh, Label::kTarget);
-  rc.commit();
-  // "Predicted" cloud: the full surface (the best a completion network could do).
-  const PointCloud predicted = sampleSurface(mesh, points, 1);
-
-  // Observed cloud and OctoMap: two captures from one side.
   NbvPlannerConfig cfg;
   cfg.voxel_size = 0.2;
   cfg.visibility.point_spacing = 0.2;
@@ -62,21 +51,13 @@ int main(int argc, char** argv) {
   cfg.visibility.hpr_radius_exponent = hpr_exponent;
   cfg.visibility.zbuffer_scale = zbuffer_scale;
   const CameraModel cam = CameraModel::fromConfig(cfg.camera);
-  SceneOccupancy occ(0.5, 60.0);
-  PointCloud observed;
-  const auto views = generateCandidateViews(predicted, cfg.candidates);
-  for (int v : {0, 1}) {
-    Transform T = views[v].pose();
-    T.linear() = T.linear() * opticalToBodyRotation();
-    DepthImage depth;
-    LabelImage labels;
-    rc.render(cam, T, &depth, &labels, threads);
-    SegmentationConfig seg;
-    const SegmentedFrame f = segmentDepth(cam, depth, &labels, T, seg);
-    observed.insert(observed.end(), f.object_points.begin(), f.object_points.end());
-    occ.insertScan(f.sensor_origin, f.scene_points, f.free_rays_end);
-  }
-  observed = voxelDownsample(observed, cfg.voxel_size);
+  BenchmarkScene scene;
+  makeBenchmarkScene(mesh_path, points, cfg, threads, &scene);
+  const RayCaster& rc = scene.ray_caster;
+  const PointCloud& predicted = scene.predicted;
+  const PointCloud& observed = scene.observed;
+  const auto& views = scene.views;
+  const SceneOccupancy& occ = scene.occupancy;
   std::printf("scene: %s at 20 m, %zu predicted points, %zu observed voxels, %zu candidates, %d threads\n",
               mesh_path.c_str(), predicted.size(), observed.size(), views.size(), threads);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 
@@ -565,6 +566,22 @@ ViewAssignment solveOptimalAssignment(const ViewAssignmentProblem& p, double tim
   const VoxelBitsets sets(p);
   BranchAndBound bb(p, sets, time_budget_s, t0);
   return bb.solve(greedy);
+}
+
+std::vector<std::vector<std::uint32_t>> candidateVoxelSets(const std::vector<CandidateEvaluation>& candidates,
+                                                           std::size_t* distinct) {
+  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> ids;
+  std::vector<std::vector<std::uint32_t>> sets;
+  sets.reserve(candidates.size());
+  for (const auto& e : candidates) {
+    std::vector<std::uint32_t> set;
+    set.reserve(e.new_voxels.size());
+    for (const auto& k : e.new_voxels) set.push_back(ids.emplace(k, static_cast<std::uint32_t>(ids.size())).first->second);
+    std::sort(set.begin(), set.end());
+    sets.push_back(std::move(set));
+  }
+  if (distinct) *distinct = ids.size();
+  return sets;
 }
 
 }  // namespace mapnbv

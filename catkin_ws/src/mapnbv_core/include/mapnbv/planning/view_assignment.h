@@ -24,6 +24,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mapnbv/planning/nbv_planner.h"
+
 namespace mapnbv {
 
 struct ViewAssignmentProblem {
@@ -60,6 +62,11 @@ ViewAssignment bruteForceAssignment(const ViewAssignmentProblem& p);
 // |union of the voxel sets of the chosen candidates| (-1 entries are skipped). Throws
 // InputError when the vector's length is not the number of robots or an index is out of range.
 std::size_t jointGain(const ViewAssignmentProblem& p, const std::vector<int>& candidate_of_robot);
+
+// The candidates' new voxels (NbvPlanner::evaluateGains) as ViewAssignmentProblem voxel sets:
+// sorted dense ids. `distinct` (optional) gets the number of different voxels over all.
+std::vector<std::vector<std::uint32_t>> candidateVoxelSets(const std::vector<CandidateEvaluation>& candidates,
+                                                           std::size_t* distinct = nullptr);
 
 // Objective order on two assignments of the same problem (e.g. from different solvers): true when
 // a ranks strictly before b: more robots assigned, larger joint gain, smaller max displacement,

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/registry.h"
@@ -38,16 +37,9 @@ class CentralizedOptimalStrategy : public TeamStrategy {
     const std::vector<CandidateEvaluation> gains = planner_.evaluateGains(views, observed, predicted, {}, &fusion.occupancy());
 
     ViewAssignmentProblem problem;
-    std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> ids;
+    problem.candidate_voxels = candidateVoxelSets(gains);
     std::size_t max_gain = 0;
-    for (const auto& e : gains) {
-      std::vector<std::uint32_t> set;
-      set.reserve(e.new_voxels.size());
-      for (const auto& k : e.new_voxels) set.push_back(ids.emplace(k, static_cast<std::uint32_t>(ids.size())).first->second);
-      std::sort(set.begin(), set.end());
-      problem.candidate_voxels.push_back(std::move(set));
-      max_gain = std::max(max_gain, e.gain);
-    }
+    for (const auto& e : gains) max_gain = std::max(max_gain, e.gain);
     for (const RobotInput& r : in.robots) {
       std::vector<double> row;
       for (const auto& v : views) row.push_back((v.position - r.pose.translation()).norm());
