@@ -1,7 +1,8 @@
 # View spaces (issue 8): MAP-NBV and the frontier baseline on the paper's yaw-only rings against
 # pitched rings with a cap above the object and shape-following (ellipse) rings with the cap.
-# 10 objects x 5 strategy variants x 2, 4 and 6 robots (150 missions, about 15 minutes on 2
-# cores):  mapnbv_evaluate --experiment config/benchmark_view_spaces.yaml
+# The standard benchmark's 20 objects x 5 strategy variants x 2, 4 and 6 robots (300 missions,
+# about 30 minutes on 2 cores):  mapnbv_evaluate --experiment config/benchmark_view_spaces.yaml
+# (--per-class 1: 10 objects in half the time).
 # The ceiling of each view space (ground truth as the prediction): mapnbv_view_space_ceiling.
 title: "View spaces: the paper's yaw-only rings against pitched, capped and shape-following ones"
 scene: default_scene.yaml     # camera, ground, team start, motion, ground truth; target per object
@@ -12,24 +13,24 @@ jobs: 2                       # missions at a time (each a process)
 motion_mode: fly              # the AirSim setup: path lengths through the OctoMap
 comm_range: 0.0
 objects:
-  # One object of each class from each source (10 objects).
+  # Two objects of each class from each source (20 objects), as config/benchmark.yaml.
   - manifest: ../data/procedural/manifest.yaml   # generate_objects.py --per-class 40 --seed 1
     source: procedural
-    per_class: 1
+    per_class: 2
     size: 20.0                # longest side scaled to 20 m
   - manifest: ../data/flightgear/manifest.yaml   # fetch_flightgear.py
     source: flightgear
-    per_class: 1
+    per_class: 2
     size: 20.0
 strategies:
   - type: map_nbv
     name: map_nbv_paper
   - type: map_nbv
     name: map_nbv_pitched_cap
-    view_space: {type: pitched_cap, ground_height: 0.0, min_height: 0.5, safety_distance: 1.0}
+    view_space: {type: pitched_cap, ground_height: 0.0, min_height: 0.5, safety_distance: 1.0, obstacle_clearance: 1.0}
   - type: map_nbv
     name: map_nbv_ellipse_cap
-    view_space: {type: ellipse_cap, ground_height: 0.0, min_height: 0.5, safety_distance: 1.0}
+    view_space: {type: ellipse_cap, ground_height: 0.0, min_height: 0.5, safety_distance: 1.0, obstacle_clearance: 1.0}
   - type: frontier
     name: frontier_paper
   - type: frontier

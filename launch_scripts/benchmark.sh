@@ -38,6 +38,11 @@ if [ "$#" -eq 0 ]; then
     cp "$trace.shots/strip_iso.png" "$trace.shots/paths_top.png" "$out/figures/screens/$name/"
   done
 fi
+# Oracle ceilings of the view spaces on these objects (about 6 s an object), which the report
+# sets each strategy's coverage against; recomputed when the object set changed.
+if [ ! -f "$out/ceilings.csv" ] || [ "$out/experiment.yaml" -nt "$out/ceilings.csv" ]; then
+  "$here/view_space_ceilings.sh" "$out"
+fi
 notes=()
 [ -f "$out/ANALYSIS.md" ] && notes=(--notes "$out/ANALYSIS.md")
 /usr/bin/python3 catkin_ws/src/mapnbv_evaluation/scripts/make_report.py "$out" "${notes[@]}" \

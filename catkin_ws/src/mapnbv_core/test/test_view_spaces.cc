@@ -5,6 +5,7 @@
 
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
+#include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/sim/ray_caster.h"
 #include "mapnbv/sim/surface_sampling.h"
@@ -127,6 +128,37 @@ TEST(ViewSpaces, ViewsBelowTheGroundOrTooCloseAreDiscarded) {
   EXPECT_GT(safe.size(), 0u);
   for (const auto& v : safe)
     for (const auto& p : surface) ASSERT_GE((p.cast<double>() - v.position).norm(), 9.0 - 1e-9);
+}
+
+TEST(ViewSpaces, ViewsInsideObstaclesAreDiscarded) {
+  const TriangleMesh hall = test::box({-10, -5, 0}, {10, 5, 4});
+  const PointCloud surface = sampleSurface(hall, 2000, 5);
+  CandidateViewConfig c = spaceOf("paper");
+  const auto all = generateCandidateViews(surface, c);
+  ASSERT_EQ(all.size(), 36u);
+  // A mast (a column of occupied cells) through the first view's position, seen from outside.
+  SceneOccupancy scene(0.25);
+  const Eigen::Vector3d mast = all.front().position;
+  PointCloud column;
+  for (double z = -1.0; z <= 1.0; z += 0.1) column.push_back((mast + Eigen::Vector3d(0.0, 0.0, z)).cast<float>());
+  scene.insertScan(mast + Eigen::Vector3d(30.0, 0.0, 0.0), column);
+  EXPECT_TRUE(scene.occupiedWithin(mast, 0.0));
+  EXPECT_FALSE(scene.occupiedWithin(mast + Eigen::Vector3d(0.0, 3.0, 0.0), 1.0));
+  EXPECT_TRUE(scene.occupiedWithin(mast + Eigen::Vector3d(0.0, 3.0, 0.0), 3.0));
+
+  const auto kept = generateCandidateViews(surface, c, &scene);
+  EXPECT_EQ(kept.size(), all.size() - 1);
+  for (const auto& v : kept) EXPECT_GT((v.position - mast).norm(), 1e-6);
+  // With a clearance the views near the mast go too, and only those.
+  c.obstacle_clearance = 8.0;
+  const auto clear = generateCandidateViews(surface, c, &scene);
+  EXPECT_LT(clear.size(), kept.size());
+  std::size_t near = 0;
+  for (const auto& v : all) near += (v.position - mast).norm() < 8.0 + 1.0 ? 1 : 0;  // + the column's half-height
+  EXPECT_GE(clear.size(), all.size() - near);
+  for (const auto& v : clear) EXPECT_FALSE(scene.occupiedWithin(v.position, 8.0));
+  // The free space the scan crossed is not an obstacle.
+  EXPECT_FALSE(scene.occupiedWithin(mast + Eigen::Vector3d(15.0, 0.0, 0.0), 0.0));
 }
 
 TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {

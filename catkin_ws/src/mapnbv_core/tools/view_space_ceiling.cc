@@ -3,7 +3,12 @@
 // same coverage threshold as the evaluation), and the greedy cover curve: the coverage after the
 // best 1, 2, 4, ... views. No strategy on that view space can do better.
 //   mapnbv_view_space_ceiling [--scene config/default_scene.yaml] [--mesh FILE --up-axis z --size 20]
-//       [--view-spaces paper,pitched,pitched_cap,ellipse_cap] [--csv OUT.csv]
+//       [--view-spaces paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched]
+//       [--csv OUT.csv]
+// View spaces: the candidate view spaces by `candidates.type` (candidate_views.h), and the
+// frontier baseline's view spheres: `frontier_sphere` (its defaults: yaw-only rings at -15, 0 and
+// 15 degrees) and `frontier_sphere_pitched` (pitched to the centre, rings at -15, 0, 15, 45 and
+// 70 degrees, as config/benchmark_view_spaces.yaml).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +16,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
+#include "mapnbv/planning/frontier.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv/sim/simulator.h"
@@ -59,7 +66,7 @@ std::vector<int> covered(const PointCloud& gt, const PointCloud& cloud, double r
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene = MAPNBV_CONFIG_DIR "/default_scene.yaml", mesh, up_axis, spaces = "paper,pitched,pitched_cap,ellipse_cap", csv_path;
+  std::string scene = MAPNBV_CONFIG_DIR "/default_scene.yaml", mesh, up_axis, spaces = "paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched", csv_path;
   double size = -1.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -94,13 +101,30 @@ int main(int argc, char** argv) {
       csv << "mesh,view_space,views,ceiling,greedy_views,greedy_coverage\n";
     }
     std::printf("%s: %zu ground-truth samples, coverage within %.2f m\n", sc.scene.target.mesh.c_str(), gt.size(), radius);
-    std::printf("%-12s %6s %8s   greedy cover: coverage after the best k views\n", "view space", "views", "ceiling");
+    std::printf("%-24s %6s %8s   greedy cover: coverage after the best k views\n", "view space", "views", "ceiling");
     for (const auto& type : split(spaces)) {
-      CandidateViewConfig vc;
-      vc.type = type;
-      vc.ground_height = sc.scene.ground_plane.height;
-      vc.min_height = sc.scene.ground_plane.enabled ? 0.5 : -1e9;
-      const auto views = generateCandidateViews(gt, vc);
+      std::vector<CandidateView> views;
+      if (type == "frontier_sphere" || type == "frontier_sphere_pitched") {
+        FrontierConfig fc;
+        fc.ground_height = sc.scene.ground_plane.height;
+        fc.min_height = sc.scene.ground_plane.enabled ? 0.5 : 0.0;
+        if (!sc.scene.ground_plane.enabled) fc.ground_height = -1e9;
+        if (type == "frontier_sphere_pitched") {
+          fc.pitch_to_centre = true;
+          fc.elevations_deg = {-15.0, 0.0, 15.0, 45.0, 70.0};
+        }
+        views = frontierCandidateViews(gt, fc);
+      } else {
+        const auto known = viewSpaceTypes();
+        if (std::find(known.begin(), known.end(), type) == known.end())
+          throw InputError("--view-spaces", "unknown view space '" + type +
+                                                "' (known: the candidates types, frontier_sphere, frontier_sphere_pitched)");
+        CandidateViewConfig vc;
+        vc.type = type;
+        vc.ground_height = sc.scene.ground_plane.height;
+        vc.min_height = sc.scene.ground_plane.enabled ? 0.5 : -1e9;
+        views = generateCandidateViews(gt, vc);
+      }
       std::vector<std::vector<int>> sets;
       for (const auto& v : views) {
         const Transform T = planner.cameraPose(v);
@@ -128,7 +152,7 @@ int main(int argc, char** argv) {
         curve.push_back(static_cast<double>(total) / gt.size());
       }
       const double ceiling = curve.empty() ? 0.0 : curve.back();
-      std::printf("%-12s %6zu %8.3f  ", type.c_str(), views.size(), ceiling);
+      std::printf("%-24s %6zu %8.3f  ", type.c_str(), views.size(), ceiling);
       for (size_t k : {1, 2, 4, 6, 8, 12}) {
         if (k <= curve.size()) std::printf(" k=%zu: %.3f", k, curve[k - 1]);
       }

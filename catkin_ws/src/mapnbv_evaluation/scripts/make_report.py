@@ -9,6 +9,8 @@ RESULTS_DIR holds the batch evaluator's output:
     rounds.csv       one row per robot per planning round (required)
     runs.csv         one row per mission, final values at stop (required)
     experiment.yaml  the experiment definition (optional, shown verbatim)
+    ceilings.csv     oracle ceiling of each view space per mesh (optional, written by
+                     launch_scripts/view_space_ceilings.sh; needs experiment.yaml's objects)
 Figures go to RESULTS_DIR/figures/.  Exit status: 0 on success, 2 on bad input (the message
 names the file, the line and the column).
 
@@ -92,6 +94,14 @@ RUNS_COLUMNS = OrderedDict([
     ("distance_flown_max", FLOAT), ("planning_ms_mean", FLOAT), ("assignment_ms_mean", FLOAT),
     ("assignment_optimal", OPT_FLOAT), ("bytes_sent_total", FLOAT), ("wall_s", FLOAT),
 ])
+CEILING_COLUMNS = OrderedDict([
+    ("mesh", STR), ("view_space", STR), ("views", INT), ("ceiling", FLOAT),
+    ("greedy_views", INT), ("greedy_coverage", FLOAT),
+])
+# The frontier baseline's view spheres that mapnbv_view_space_ceiling knows, by (pitched,
+# elevations in degrees).
+FRONTIER_SPHERES = {(False, (-15.0, 0.0, 15.0)): "frontier_sphere",
+                    (True, (-15.0, 0.0, 15.0, 45.0, 70.0)): "frontier_sphere_pitched"}
 KNOWN_STATUSES = {"chosen", "no_gain", "no_feasible_candidate", "stopped"}
 MISSION_KEY = ("object", "class", "source", "strategy", "team_size", "seed")
 
@@ -183,6 +193,18 @@ class Results:
         if os.path.isfile(self.experiment_path):
             with open(self.experiment_path, encoding="utf-8", errors="replace") as f:
                 self.experiment_text = f.read()
+        self.experiment = None
+        if self.experiment_text is not None:
+            import yaml
+            try:
+                self.experiment = yaml.safe_load(self.experiment_text)
+            except yaml.YAMLError as e:
+                raise InputError("%s: not valid YAML: %s" % (self.experiment_path, e)) from None
+            if not isinstance(self.experiment, dict):
+                raise InputError("%s: expected a mapping at the top level" % self.experiment_path)
+        self.ceilings_path = os.path.join(folder, "ceilings.csv")
+        self.ceilings = (read_table(self.ceilings_path, CEILING_COLUMNS)
+                         if os.path.isfile(self.ceilings_path) else None)
         both = self.rounds + self.runs
         self.strategies = order_strategies({r["strategy"] for r in both})
         self.team_sizes = sorted({r["team_size"] for r in both})
@@ -200,6 +222,39 @@ class Results:
         if team_size is None:
             return any(self.runs_of(strategy, t) for t in self.team_sizes)
         return bool(self.runs_of(strategy, team_size))
+
+
+def strategy_view_spaces(experiment):
+    """{strategy name: the view space whose ceiling bounds it, or None when the ceiling tool does
+    not know it}, from experiment.yaml's strategies (type, name, view_space, frontier)."""
+    out = {}
+    for entry in (experiment or {}).get("strategies") or []:
+        if isinstance(entry, str):
+            entry = {"type": entry}
+        if not isinstance(entry, dict) or "type" not in entry:
+            continue
+        name = entry.get("name", entry["type"])
+        if entry["type"] == "frontier":
+            f = entry.get("frontier") or {}
+            key = (bool(f.get("pitch_to_centre", False)),
+                   tuple(float(e) for e in f.get("elevations_deg", (-15.0, 0.0, 15.0))))
+            out[name] = FRONTIER_SPHERES.get(key)
+        else:
+            out[name] = (entry.get("view_space") or {}).get("type", "paper")
+    return out
+
+
+def ceiling_table(res):
+    """{(object id, view space): ceiling} via experiment.yaml's objects_resolved (mesh -> id)."""
+    meshes = {}
+    for o in (res.experiment or {}).get("objects_resolved") or []:
+        if isinstance(o, dict) and "mesh" in o and "id" in o:
+            meshes[o["mesh"]] = o["id"]
+    out = {}
+    for r in res.ceilings or []:
+        if r["mesh"] in meshes:
+            out[(meshes[r["mesh"]], r["view_space"])] = r["ceiling"]
+    return out
 
 
 def object_key(row):
@@ -457,6 +512,32 @@ def fig_summary(res, path, summary):
         ax.set_xlabel("team size")
     axes[0].legend(fontsize=8, loc="best")
     fig.suptitle("Final reconstruction per strategy and team size (mean over objects)")
+    _save(fig, path)
+
+
+def fig_ceilings(res, path, rows):
+    """Coverage bars per strategy and team size with the ceiling of its view space as a tick."""
+    strategies = [s for s in res.strategies if any((s, t) in rows for t in res.team_sizes)]
+    fig, ax = plt.subplots(figsize=(max(7, 1.2 * len(strategies) * len(res.team_sizes)), 4.5),
+                           constrained_layout=True)
+    n = max(len(strategies), 1)
+    width = 0.8 / n
+    x = np.arange(len(res.team_sizes))
+    for i, s in enumerate(strategies):
+        xs = x - 0.4 + width * (i + 0.5)
+        cov = [rows[(s, t)][1] if (s, t) in rows else float("nan") for t in res.team_sizes]
+        ceil = [rows[(s, t)][2] if (s, t) in rows else float("nan") for t in res.team_sizes]
+        ax.bar(xs, cov, width, label=strategy_label(s), color=strategy_colour(s, res.strategies))
+        ax.scatter(xs, ceil, marker="_", s=300, color="k", zorder=3,
+                   label="ceiling of its view space" if i == 0 else None)
+    ax.set_xticks(x)
+    ax.set_xticklabels(["%d robots" % t for t in res.team_sizes])
+    lo = min([v[1] for v in rows.values() if finite(v[1])] + [1.0])
+    ax.set_ylim(max(0.0, lo - 0.1), 1.01)
+    ax.set_ylabel("coverage at stop (mean over objects)")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("Coverage at stop against the oracle ceiling of each strategy's view space")
     _save(fig, path)
 
 
@@ -755,6 +836,60 @@ class Report:
                          "rounds", "team distance (m)", "assignment (ms/round)", "runs",
                          "objects"], rows, ["l"] + ["r"] * 9))
         self.w()
+        self.section_ceilings()
+
+    def section_ceilings(self):
+        """Each strategy's coverage at stop against the oracle ceiling of its view space
+        (ceilings.csv): what all its candidate views together could see at all."""
+        res = self.res
+        self.w("### Coverage against the ceiling of each view space")
+        self.w()
+        if res.ceilings is None:
+            self.w("*No `ceilings.csv` in the results folder: `launch_scripts/view_space_ceilings.sh "
+                   "%s` computes it.*" % res.folder)
+            self.w()
+            return
+        spaces = strategy_view_spaces(res.experiment)
+        table = ceiling_table(res)
+        if not table:
+            self.skip("ceilings", "`ceilings.csv` names no mesh of `experiment.yaml`'s "
+                      "`objects_resolved`, so no object has a ceiling.")
+            return
+        self.ceiling_rows = OrderedDict()
+        rows, unknown = [], []
+        for s in res.strategies:
+            vs = spaces.get(s)
+            if vs is None:
+                unknown.append(s)
+                continue
+            for t in res.team_sizes:
+                pairs = [(r["coverage"], table[(r["object"], vs)]) for r in res.runs_of(s, t)
+                         if (r["object"], vs) in table and finite(r["coverage"])]
+                if not pairs:
+                    continue
+                cov = nanmean(p[0] for p in pairs)
+                ceil = nanmean(p[1] for p in pairs)
+                ratio = nanmean(p[0] / p[1] for p in pairs if p[1] > 0)
+                self.ceiling_rows[(s, t)] = (vs, cov, ceil, ratio, len(pairs))
+                rows.append(["`%s`" % s, "`%s`" % vs, t, fmt(cov, "%.3f"), fmt(ceil, "%.3f"),
+                             fmt(ratio, "%.3f"), len(pairs)])
+        if not rows:
+            self.skip("ceilings", "no strategy ran on a view space that `ceilings.csv` covers.")
+            return
+        self.w("The ceiling of a view space is the coverage that all its candidate views together "
+               "reach with the ground truth as the prediction (`mapnbv_view_space_ceiling`, exact "
+               "ray casting, the same coverage threshold): no strategy on that view space can do "
+               "better. Means over the objects with a ceiling (per-mission ratio, then mean).")
+        self.w()
+        p = self.figure("ceilings.png", "Coverage at stop against the view-space ceiling")
+        fig_ceilings(res, p, self.ceiling_rows)
+        self.w(md_table(["strategy", "view space", "team size", "coverage", "ceiling",
+                         "coverage / ceiling", "objects"], rows, ["l", "l"] + ["r"] * 5))
+        self.w()
+        if unknown:
+            self.w("No ceiling for %s: its view space is not one the ceiling tool computes."
+                   % ", ".join("`%s`" % u for u in unknown))
+            self.w()
 
     def section_table1(self):
         res = self.res

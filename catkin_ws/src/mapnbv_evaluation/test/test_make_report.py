@@ -336,6 +336,57 @@ class TestReport(unittest.TestCase):
         self.assertIn("(figures/screens/box__map_nbv__2_robots/paths_top.png)", text)
         self.assertNotIn("empty_mission", text)
 
+    def test_ceilings_per_view_space(self):
+        folder = make_results(os.path.join(self.tmp, "ceilings"), experiment=False)
+        with open(os.path.join(folder, "experiment.yaml"), "w") as f:
+            f.write("strategies:\n"
+                    "  - map_nbv\n"
+                    "  - {type: frontier, frontier: {pitch_to_centre: true, elevations_deg: [-15, 0, 15, 45, 70]}}\n"
+                    "  - {type: io_ip, view_space: {type: ellipse_cap}}\n"
+                    "  - {type: centralized_optimal, frontier: {}}\n"
+                    "objects_resolved:\n"
+                    "  - {id: plane_a, mesh: /m/plane.obj}\n"
+                    "  - {id: rocket_b, mesh: /m/rocket.obj}\n")
+        rows = []
+        for mesh, vals in (("/m/plane.obj", {"paper": 0.95, "frontier_sphere_pitched": 0.9,
+                                             "ellipse_cap": 1.0}),
+                           ("/m/rocket.obj", {"paper": 0.85, "frontier_sphere_pitched": 0.7})):
+            for vs, c in vals.items():
+                for k in (1, 2):
+                    rows.append({"mesh": mesh, "view_space": vs, "views": 36, "ceiling": c,
+                                 "greedy_views": k, "greedy_coverage": c * k / 2})
+        write_csv(os.path.join(folder, "ceilings.csv"), list(mr.CEILING_COLUMNS), rows)
+        rep = mr.make_report(folder)
+        with open(rep.out_path) as f:
+            text = f.read()
+        self.assertIn("### Coverage against the ceiling of each view space", text)
+        # map_nbv: coverage 0.9 on both; paper ceilings 0.95 and 0.85 -> mean 0.900, ratio
+        # mean(0.9/0.95, 0.9/0.85) = 1.003
+        self.assertIn("| `map_nbv` | `paper` | 2 | 0.900 | 0.900 | 1.003 | 2 |", text)
+        # frontier (coverage 0.7): its pitched sphere, 0.9 and 0.7 -> ratio mean(0.778, 1) = 0.889
+        self.assertIn("| `frontier` | `frontier_sphere_pitched` | 4 | 0.700 | 0.800 | 0.889 | 2 |", text)
+        # io_ip on ellipse_cap: only plane_a has that ceiling
+        self.assertIn("| `io_ip` | `ellipse_cap` | 2 | 0.900 | 1.000 | 0.900 | 1 |", text)
+        self.assertEqual(rep.ceiling_rows[("centralized_optimal", 2)][0], "paper")
+        self.assertTrue(png_info(os.path.join(folder, "figures", "ceilings.png")))
+        # A frontier sphere the tool does not compute has no ceiling, and says so.
+        with open(os.path.join(folder, "experiment.yaml")) as f:
+            text2 = f.read().replace("45, 70", "30")
+        with open(os.path.join(folder, "experiment.yaml"), "w") as f:
+            f.write(text2)
+        rep = mr.make_report(folder)
+        with open(rep.out_path) as f:
+            self.assertIn("No ceiling for `frontier`", f.read())
+        # Bad ceilings.csv: named in the error.
+        with open(os.path.join(folder, "ceilings.csv"), "a") as f:
+            f.write("/m/plane.obj,paper,36,high,1,0.5\n")
+        with self.assertRaises(mr.InputError) as e:
+            mr.make_report(folder)
+        self.assertIn("ceilings.csv", str(e.exception))
+
+    def test_no_ceilings_is_a_hint(self):
+        self.assertIn("No `ceilings.csv` in the results folder", self.text)
+
     def test_subprocess_with_notes_and_out(self):
         notes = os.path.join(self.tmp, "NOTES.md")
         with open(notes, "w") as f:

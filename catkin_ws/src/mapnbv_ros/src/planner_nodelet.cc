@@ -307,12 +307,12 @@ class PlannerNodelet : public nodelet::Nodelet {
       try {
         const mapnbv::PointCloud observed = fromPointCloud2(*observed_msg, "fused_cloud");
         const mapnbv::PointCloud predicted = fromPointCloud2(*predicted_msg, "predicted_cloud");
+        // The OctoMap serves the paths and keeps candidate views out of obstacles.
         std::unique_ptr<mapnbv::SceneOccupancy> occupancy;
-        if (config_.distance == "path") {
-          if (!octomap_msg) throw mapnbv::InputError("octomap", "no OctoMap received yet");
+        if (config_.distance == "path" && !octomap_msg) throw mapnbv::InputError("octomap", "no OctoMap received yet");
+        if (octomap_msg)
           occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
                                                          octomap_msg->resolution);
-        }
         decision = planner_->decide(pose, observed, predicted, occupancy.get(), claims);
       } catch (const mapnbv::InputError& e) {
         NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());

@@ -71,6 +71,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     RobotIo& r = io_[i];
     r.ns = cfg_.robot_prefix + std::to_string(i);
     r.base_frame = r.ns + "/base_link";
+    r.gimbal_frame = r.ns + "/gimbal";
     r.camera_frame = r.ns + "/camera_optical";
     ros::NodeHandle rn(nh_, r.ns);
     r.depth = rn.advertise<sensor_msgs::Image>("camera/depth/image_raw", 4);
@@ -84,7 +85,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
     r.goal_path = rn.subscribe<nav_msgs::Path>("goal_path", 10, [this, i](const nav_msgs::Path::ConstPtr& m) { onGoalPath(i, m); });
     r.capture = rn.subscribe<std_msgs::Empty>("capture", 10, [this, i](const std_msgs::Empty::ConstPtr&) { onCapture(i); });
     geometry_msgs::TransformStamped s;
-    s.header.frame_id = r.base_frame;
+    s.header.frame_id = r.gimbal_frame;
     s.child_frame_id = r.camera_frame;
     s.transform = toTransform(sim_->baseToCamera());
     statics.push_back(s);
@@ -211,6 +212,12 @@ void SimulatorRos::publishPoses(bool record) {
     t.header.stamp = now();
     t.child_frame_id = io_[i].base_frame;
     t.transform = toTransform(sim_->robot(i).pose);
+    tfs.push_back(t);
+    // The gimbal: the camera's pitch on top of the level body (the simulator's capture pose is
+    // base * Ry(gimbal_pitch) * base_to_camera), so images of pitched views get their pose.
+    t.header.frame_id = io_[i].base_frame;
+    t.child_frame_id = io_[i].gimbal_frame;
+    t.transform = toTransform(mapnbv::Transform(Eigen::AngleAxisd(sim_->robot(i).gimbal_pitch, Eigen::Vector3d::UnitY())));
     tfs.push_back(t);
   }
   if (!tfs.empty()) tf_.sendTransform(tfs);

@@ -43,6 +43,25 @@ Occupancy SceneOccupancy::query(const Eigen::Vector3d& p) const {
   return tree_->isNodeOccupied(n) ? Occupancy::kOccupied : Occupancy::kFree;
 }
 
+bool SceneOccupancy::occupiedWithin(const Eigen::Vector3d& p, double radius) const {
+  if (!p.allFinite()) return false;
+  if (query(p) == Occupancy::kOccupied) return true;
+  if (!(radius > 0.0)) return false;
+  octomap::OcTreeKey kmin, kmax;
+  const Eigen::Vector3d lo = p.array() - radius, hi = p.array() + radius;
+  if (!tree_->coordToKeyChecked(lo.x(), lo.y(), lo.z(), kmin) || !tree_->coordToKeyChecked(hi.x(), hi.y(), hi.z(), kmax))
+    return false;  // outside the map's key range: nothing is mapped there
+  for (auto it = tree_->begin_leafs_bbx(kmin, kmax), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    // Distance from p to the leaf's cube (leaves can be coarser than the resolution).
+    const double h = 0.5 * it.getSize();
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    const Eigen::Vector3d d = ((p - c).cwiseAbs().array() - h).cwiseMax(0.0).matrix();
+    if (d.norm() <= radius) return true;
+  }
+  return false;
+}
+
 std::size_t SceneOccupancy::numOccupied() const {
   std::size_t n = 0;
   for (auto it = tree_->begin_leafs(); it != tree_->end_leafs(); ++it)

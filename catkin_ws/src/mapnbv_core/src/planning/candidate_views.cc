@@ -36,6 +36,7 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("safety_distance", &c.safety_distance);
   r.get("min_height", &c.min_height);
   r.get("ground_height", &c.ground_height);
+  r.get("obstacle_clearance", &c.obstacle_clearance);
   if (!(c.step_deg > 0.0 && c.step_deg <= 360.0)) r.fail("step_deg", "expected a step in (0, 360] degrees");
   if (!(c.cap_step_deg > 0.0 && c.cap_step_deg <= 360.0)) r.fail("cap_step_deg", "expected a step in (0, 360] degrees");
   r.checkNonNegative("cap_height_of_d_max", c.cap_height_of_d_max);
@@ -43,6 +44,7 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.checkPositive("standoff_of_d_max", c.standoff_of_d_max);
   r.checkRange("max_pitch_deg", c.max_pitch_deg, 0.0, 90.0);
   r.checkNonNegative("safety_distance", c.safety_distance);
+  r.checkNonNegative("obstacle_clearance", c.obstacle_clearance);
   r.checkOneOf("type", c.type, viewSpaceTypes());
   return c;
 }
@@ -219,7 +221,8 @@ MAPNBV_REGISTER(ViewSpace, EllipseCapViewSpace, "ellipse_cap");
 
 std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
 
-std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config) {
+std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config,
+                                                  const SceneOccupancy* obstacles) {
   if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
   const ObjectFrame frame = objectFrame(predicted);
   const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
@@ -231,7 +234,9 @@ std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, c
     bool too_close = false;
     for (size_t i = 0; config.safety_distance > 0.0 && i < predicted.size() && !too_close; ++i)
       too_close = (predicted[i].cast<double>() - v.position).squaredNorm() < safety2;
-    if (!too_close) kept.push_back(v);
+    if (too_close) continue;
+    if (obstacles && obstacles->occupiedWithin(v.position, config.obstacle_clearance)) continue;  // inside an obstacle
+    kept.push_back(v);
   }
   return kept;
 }

@@ -112,7 +112,7 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
                                const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
   const auto t0 = std::chrono::steady_clock::now();
   NbvDecision d;
-  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates);
+  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
   d.candidates = evaluateGains(views, observed, predicted, lower_id_claims, occupancy);
   const Eigen::Vector3d here = current_pose.translation();
   for (auto& c : d.candidates) c.straight_line = (c.view.position - here).norm();

@@ -8,7 +8,9 @@
 //              camera/depth/camera_info, state (mapnbv_msgs/RobotState), distance_flown (Float64),
 //              flown_path (latched nav_msgs/Path in the world frame: a pose every
 //              ~flown_path_spacing m flown, plus every arrival; at most ~flown_path_max_poses),
-//              tf world -> robot_<i>/base_link, static robot_<i>/base_link -> robot_<i>/camera_optical
+//              tf world -> robot_<i>/base_link, robot_<i>/base_link -> robot_<i>/gimbal (the
+//              camera gimbal's pitch, pitched view spaces), static robot_<i>/gimbal ->
+//              robot_<i>/camera_optical (the camera mount)
 //   subscribes goal_view (geometry_msgs/PoseStamped, world), goal_path (nav_msgs/Path, world),
 //              capture (std_msgs/Empty)
 // Global: /clock, ~ground_truth (latched PointCloud2, evaluation only), ~target_info (latched).
@@ -55,7 +57,7 @@ class SimulatorRos {
     ros::Publisher depth, labels, info, state, distance, flown_path;
     nav_msgs::Path flown;
     ros::Subscriber goal_view, goal_path, capture;
-    std::string ns, base_frame, camera_frame;
+    std::string ns, base_frame, gimbal_frame, camera_frame;
   };
   struct Command {
     enum Kind { kPath, kCapture } kind;

@@ -22,6 +22,8 @@ class SceneOccupancy {
   void insertScan(const Eigen::Vector3d& origin, const PointCloud& hits,
                   const PointCloud& free_ends = {});
   Occupancy query(const Eigen::Vector3d& p) const;
+  // True when an occupied cell lies within `radius` of p (radius 0: p's own cell is occupied).
+  bool occupiedWithin(const Eigen::Vector3d& p, double radius) const;
   std::size_t numOccupied() const;
   PointCloud occupiedCentres() const;
 

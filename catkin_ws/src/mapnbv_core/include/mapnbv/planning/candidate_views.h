@@ -12,11 +12,14 @@
 //                pitched to the centre, so elongated objects are seen from a similar distance
 //                along their length; plus the cap
 // Views below the ground (ground_height + min_height) or closer than safety_distance to a
-// predicted point are discarded (both off in the paper's setup).
+// predicted point are discarded (both off in the paper's setup), and so are views inside an
+// obstacle: within obstacle_clearance of an occupied cell of the scene OctoMap, when one is given
+// (clearance 0: the view's own cell is occupied).
 #include <vector>
 
 #include "mapnbv/common/config_reader.h"
 #include "mapnbv/common/types.h"
+#include "mapnbv/mapping/scene_occupancy.h"
 
 namespace mapnbv {
 
@@ -48,6 +51,7 @@ struct CandidateViewConfig {
   double safety_distance = 0.0;      // metres to the nearest predicted point; 0: no check
   double min_height = -1e9;          // metres above ground_height; default: no ground check
   double ground_height = 0.0;
+  double obstacle_clearance = 0.0;   // metres to the nearest occupied OctoMap cell
 
   static CandidateViewConfig fromConfig(ConfigReader& reader);
 };
@@ -55,7 +59,9 @@ struct CandidateViewConfig {
 // Names of the registered view spaces.
 std::vector<std::string> viewSpaceTypes();
 
-// Views on the configured rings around `predicted` (throws InputError on an empty cloud).
-std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config);
+// Views on the configured rings around `predicted` (throws InputError on an empty cloud);
+// `obstacles` (optional) is the scene OctoMap whose occupied cells views must keep clear of.
+std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config,
+                                                  const SceneOccupancy* obstacles = nullptr);
 
 }  // namespace mapnbv

@@ -33,7 +33,7 @@ class CentralizedOptimalStrategy : public TeamStrategy {
     const auto prediction = std::make_shared<const PointCloud>(predictor_->predict(observed));
     const PointCloud& predicted = *prediction;
     const auto t_assign = std::chrono::steady_clock::now();
-    const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.planner.candidates);
+    const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.planner.candidates, &fusion.occupancy());
     const std::vector<CandidateEvaluation> gains = planner_.evaluateGains(views, observed, predicted, {}, &fusion.occupancy());
 
     ViewAssignmentProblem problem;

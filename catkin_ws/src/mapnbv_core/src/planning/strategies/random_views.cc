@@ -25,7 +25,7 @@ class RandomViewStrategy : public TeamStrategy {
       const auto t0 = std::chrono::steady_clock::now();
       const PointCloud observed = r.fusion->objectCloud().points();
       if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
-      const std::vector<CandidateView> views = generateCandidateViews(observed, config_.planner.candidates);
+      const std::vector<CandidateView> views = generateCandidateViews(observed, config_.planner.candidates, &r.fusion->occupancy());
       std::vector<int> order(views.size());
       std::iota(order.begin(), order.end(), 0);
       std::shuffle(order.begin(), order.end(), rng_);
