@@ -58,6 +58,36 @@ TEST(CommunicationGraph, ComponentsAreMultiHopAndOrderedById) {
   EXPECT_EQ(communicationSubgraphs(p, 0.0).size(), 1u);  // unlimited range
 }
 
+TEST(CommunicationGraph, ScheduledPartitionsCutLinksOnlyWhileActive) {
+  const std::vector<Eigen::Vector3d> p = {{0, 0, 0}, {8, 0, 0}, {16, 0, 0}, {24, 0, 0}};
+  CommunicationPartition split;  // 10 s <= t < 20 s: {0, 1} and {2, 3}
+  split.start = 10.0;
+  split.end = 20.0;
+  split.groups = {{0, 1}, {2, 3}};
+  CommunicationPartition silent;  // 15 s <= t < 30 s: robot 1 in no group, cut off
+  silent.start = 15.0;
+  silent.end = 30.0;
+  silent.groups = {{0, 2, 3}};
+  const std::vector<CommunicationPartition> faults = {split, silent};
+  EXPECT_EQ(communicationSubgraphs(p, 0.0, faults, 5.0).size(), 1u);  // before: all linked
+  auto g = communicationSubgraphs(p, 0.0, faults, 12.0);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(g[1], (std::vector<int>{2, 3}));
+  g = communicationSubgraphs(p, 0.0, faults, 17.0);  // both: 0 | 1 | 2, 3
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0], (std::vector<int>{0}));
+  EXPECT_EQ(g[1], (std::vector<int>{1}));
+  EXPECT_EQ(g[2], (std::vector<int>{2, 3}));
+  g = communicationSubgraphs(p, 0.0, faults, 25.0);  // robot 1 still silent; 0 - 2 - 3 rejoined
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0], (std::vector<int>{0, 2, 3}));
+  EXPECT_EQ(communicationSubgraphs(p, 0.0, faults, 30.0).size(), 1u);  // end is exclusive: back
+  // Partitions never add links the range does not give.
+  EXPECT_EQ(communicationSubgraphs(p, 9.0, faults, 5.0).size(), 1u);
+  EXPECT_EQ(communicationSubgraphs(p, 9.0, faults, 25.0), (std::vector<std::vector<int>>{{0}, {1}, {2, 3}}));
+}
+
 TEST(StoppingRule, NoveltyAboveTauStops) {
   StoppingRule rule;
   EXPECT_FALSE(rule.shouldStop(900, 1000, 1));  // 0.90: still 10% new

@@ -7,3 +7,4 @@ uint32[] observations_per_robot  # index = robot id: captures of that robot fuse
 int64[] latest_sequence_per_robot  # index = robot id: newest capture sequence fused (-1: none)
 uint32 points_seen               # voxels of the fused object cloud (|S|)
 uint32 rejected_inputs           # malformed or non-finite inputs dropped
+uint32 observations_resent      # own observations re-sent to neighbours whose digest lacked them

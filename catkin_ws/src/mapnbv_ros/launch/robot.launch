@@ -21,6 +21,8 @@
       <param name="object_size" value="$(arg object_size)"/>
       <remap from="observation_out" to="outbox/observations"/>
       <remap from="neighbour_observations" to="inbox/observations"/>
+      <remap from="digest_out" to="outbox/digests"/>
+      <remap from="neighbour_digests" to="inbox/digests"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="prediction" args="load mapnbv_ros/Prediction manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/prediction.yaml"/>

@@ -1,6 +1,10 @@
 // Communication relay (simulation): delivers robot-to-robot messages only inside communication
-// subgraphs (connected components of the range graph, multi-hop), with optional loss and
-// latency, and counts bytes per message type. Each robot publishes on /<robot>/outbox/<channel>
+// subgraphs (connected components of the range graph, multi-hop), with optional loss, latency
+// and scheduled partitions (~partitions: [{start: s, end: s, groups: [[ids], ...]}]; a robot in
+// no group is cut off: it has stopped answering), and counts bytes per message type. The
+// schedule runs on ~partition_clock: wall (seconds since the relay started: radios fail in real
+// time, and the robots' timeouts are wall time too) or ros (ROS time, simulated in simulation).
+// /relay/faults (latched std_msgs/String) says which partitions are active, on every change. Each robot publishes on /<robot>/outbox/<channel>
 // and receives on /<robot>/inbox/<channel>; with real radios the same nodes run with the inbox
 // and outbox remapped onto the radio's topics, no code change.
 // For rviz it publishes /relay/links (latched visualization_msgs/MarkerArray in ~world_frame):
@@ -10,6 +14,7 @@
 #include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/Claim.h>
 #include <mapnbv_msgs/Observation.h>
+#include <mapnbv_msgs/ObservationDigest.h>
 #include <mapnbv_msgs/RobotState.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -46,7 +51,26 @@ class CommunicationRelay {
     int seed = 1;
     p.get("seed", &seed);
     p.get("robot_prefix", &prefix_);
-    std::vector<std::string> channels = {"observations", "claims", "beacons"};
+    for (mapnbv::ConfigReader w : p.children("partitions")) {
+      mapnbv::CommunicationPartition cp;
+      w.require("start", &cp.start);
+      w.require("end", &cp.end);
+      std::vector<std::vector<double>> groups;
+      w.require("groups", &groups);
+      w.rejectUnknownKeys();
+      if (!(cp.end > cp.start)) w.fail("end", "expected end > start");
+      for (const auto& g : groups) {
+        cp.groups.emplace_back();
+        for (double id : g) {
+          if (id < 0 || id != std::floor(id)) w.fail("groups", "expected lists of robot ids (integers >= 0)");
+          cp.groups.back().push_back(static_cast<int>(id));
+        }
+      }
+      partitions_.push_back(cp);
+    }
+    p.get("partition_clock", &partition_clock_);
+    p.checkOneOf("partition_clock", partition_clock_, {"wall", "ros"});
+    std::vector<std::string> channels = {"observations", "claims", "beacons", "digests"};
     p.get("channels", &channels);
     p.get("stats_period", &stats_period_);
     p.get("world_frame", &world_frame_);
@@ -74,14 +98,19 @@ class CommunicationRelay {
         if (c == "observations") addChannel<mapnbv_msgs::Observation>(i, c);
         else if (c == "claims") addChannel<mapnbv_msgs::Claim>(i, c);
         else if (c == "beacons") addChannel<mapnbv_msgs::Beacon>(i, c);
-        else p.fail("channels", "unknown channel '" + c + "' (known: observations, claims, beacons)");
+        else if (c == "digests") addChannel<mapnbv_msgs::ObservationDigest>(i, c);
+        else p.fail("channels", "unknown channel '" + c + "' (known: observations, claims, beacons, digests)");
       }
     }
     stats_pub_ = nh_.advertise<std_msgs::String>("/relay/stats", 1, true);
+    faults_pub_ = nh_.advertise<std_msgs::String>("/relay/faults", 1, true);
+    started_ = ros::WallTime::now();
+    publishFaults();
+    faults_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { publishFaults(); });
     timer_ = nh_.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { deliverDue(); });
     stats_timer_ = nh_.createWallTimer(ros::WallDuration(stats_period_), [this](const ros::WallTimerEvent&) { publishStats(); });
-    ROS_INFO("relay: %d robots, range %s, loss %.2f, latency %.3f s", num_robots_,
-             range_ > 0 ? (std::to_string(range_) + " m").c_str() : "unlimited", loss_, latency_);
+    ROS_INFO("relay: %d robots, range %s, loss %.2f, latency %.3f s, %zu scheduled partitions", num_robots_,
+             range_ > 0 ? (std::to_string(range_) + " m").c_str() : "unlimited", loss_, latency_, partitions_.size());
   }
 
   ~CommunicationRelay() { publishStats(); }
@@ -115,7 +144,7 @@ class CommunicationRelay {
     std::vector<Eigen::Vector3d> pos = positions_;
     for (int k = 0; k < num_robots_; ++k)
       if (!known_[k]) pos[k] = Eigen::Vector3d::Constant(1e9 * (k + 1));
-    for (const auto& g : mapnbv::communicationSubgraphs(pos, range_)) {
+    for (const auto& g : mapnbv::communicationSubgraphs(pos, range_, partitions_, scheduleTime())) {
       if (std::find(g.begin(), g.end(), from) == g.end()) continue;
       s.messages_out_of_range += num_robots_ - static_cast<int>(g.size());
       for (int to : g) {
@@ -129,6 +158,27 @@ class CommunicationRelay {
         else deliver(p);
       }
     }
+  }
+
+  double scheduleTime() const {
+    return partition_clock_ == "wall" ? (ros::WallTime::now() - started_).toSec() : ros::Time::now().toSec();
+  }
+
+  void publishFaults() {
+    std::lock_guard<std::mutex> l(mutex_);
+    const double t = scheduleTime();
+    std::ostringstream y;
+    y << "active: [";
+    bool first = true;
+    for (size_t k = 0; k < partitions_.size(); ++k)
+      if (partitions_[k].active(t)) y << (first ? "" : ", ") << k, first = false;
+    y << "]";
+    if (y.str() == last_faults_) return;
+    last_faults_ = y.str();
+    std_msgs::String m;
+    m.data = last_faults_ + "\nclock: " + partition_clock_ + "\nt: " + std::to_string(t);
+    faults_pub_.publish(m);
+    ROS_INFO("relay: partitions %s at %s time %.2f s", last_faults_.c_str(), partition_clock_.c_str(), t);
   }
 
   void deliver(const Pending& p) {
@@ -169,6 +219,11 @@ class CommunicationRelay {
   std::mt19937_64 rng_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<bool> known_;
+  std::vector<mapnbv::CommunicationPartition> partitions_;
+  std::string partition_clock_ = "wall", last_faults_;
+  ros::WallTime started_;
+  ros::Publisher faults_pub_;
+  ros::WallTimer faults_timer_;
   std::vector<ros::Subscriber> subs_;
   std::map<std::pair<int, std::string>, ros::Publisher> inbox_;
   std::map<std::string, ChannelStats> stats_;

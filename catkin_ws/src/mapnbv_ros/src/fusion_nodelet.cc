@@ -4,16 +4,22 @@
 // Subscribes observation (own, from depth segmentation), neighbour_observations (delivered by
 // the communication relay, or a shared team topic; own robot_id is ignored there).
 // Publishes fused_cloud (PointCloud2, world), octomap (mapnbv_msgs/OctomapBinary),
-// fusion_status, observation_out (own observations, to be shared with neighbours), and for rviz
+// fusion_status, observation_out (own observations, to be shared with neighbours), digest_out
+// (mapnbv_msgs/ObservationDigest every ~digest_period wall s: what is fused here; subscribed as
+// neighbour_digests, a neighbour's digest makes us re-send the own observations it lacks, at most
+// ~resend_batch per digest and each at most once per ~resend_period: lost messages are repaired,
+// late joiners catch up), and for rviz
 // octomap_occupied (latched PointCloud2 of the occupied cells' centres at the OctoMap's
 // resolution, world frame; built every ~visualization/octomap_every updates while someone
 // listens, at most ~visualization/max_cells cells).
 #include <mapnbv_msgs/FusionStatus.h>
 #include <mapnbv_msgs/Observation.h>
+#include <mapnbv_msgs/ObservationDigest.h>
 #include <mapnbv_msgs/OctomapBinary.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -34,6 +40,9 @@ class FusionNodelet : public nodelet::Nodelet {
       params.require("robot_id", &robot_id_);
       params.get("world_frame", &world_frame_);
       params.get("octomap_every", &octomap_every_);
+      params.get("digest_period", &digest_period_);
+      params.get("resend_period", &resend_period_);
+      params.get("resend_batch", &resend_batch_);
       config = mapnbv::FusionConfig::fromConfig(params);
       mapnbv::ConfigReader vis = params.child("visualization");
       vis.get("octomap_every", &occupied_every_);
@@ -46,6 +55,9 @@ class FusionNodelet : public nodelet::Nodelet {
       params.rejectUnknownKeys();
       params.checkNonNegative("robot_id", robot_id_);
       params.checkRange("octomap_every", octomap_every_, 1, 1000000);
+      params.checkNonNegative("digest_period", digest_period_);  // 0: no digests, no repair
+      params.checkNonNegative("resend_period", resend_period_);
+      params.checkRange("resend_batch", resend_batch_, 1, 100000);
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("fusion: %s", e.what());
       throw;
@@ -64,6 +76,12 @@ class FusionNodelet : public nodelet::Nodelet {
                                                       [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, true); });
     neighbour_sub_ = nh.subscribe<mapnbv_msgs::Observation>("neighbour_observations", 50,
                                                             [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, false); });
+    if (digest_period_ > 0.0) {
+      digest_pub_ = nh.advertise<mapnbv_msgs::ObservationDigest>("digest_out", 10);
+      digest_sub_ = nh.subscribe<mapnbv_msgs::ObservationDigest>("neighbour_digests", 50,
+                                                                 [this](const mapnbv_msgs::ObservationDigest::ConstPtr& m) { onDigest(*m); });
+      digest_timer_ = nh.createWallTimer(ros::WallDuration(digest_period_), [this](const ros::WallTimerEvent&) { sendDigest(); });
+    }
     NODELET_INFO("fusion for robot %d: voxel %.3f m, octomap %.3f m (object size %.2f m)", robot_id_,
                  config.effectiveVoxelSize(), config.effectiveOctomapResolution(), config.object_size);
   }
@@ -94,7 +112,10 @@ class FusionNodelet : public nodelet::Nodelet {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     if (!fusion_->integrate(obs)) return;  // duplicate delivery
-    if (own) share_pub_.publish(msg);
+    if (own) {
+      own_messages_[msg->sequence] = msg;  // kept to repair neighbours that lost it
+      share_pub_.publish(msg);
+    }
     ++updates_;
     // Each fused state gets its own, increasing stamp (observations can arrive out of stamp
     // order): cloud, OctoMap and status of one state share it, so consumers can match them.
@@ -140,7 +161,54 @@ class FusionNodelet : public nodelet::Nodelet {
     }
     s.points_seen = static_cast<uint32_t>(fusion_->pointsSeen());
     s.rejected_inputs = rejected_;
+    s.observations_resent = static_cast<std::uint32_t>(resent_);
     status_pub_.publish(s);
+  }
+
+  void sendDigest() {
+    mapnbv_msgs::ObservationDigest d;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      d.header.stamp = ros::Time::now();
+      d.robot_id = robot_id_;
+      for (const auto& k : fusion_->integrated()) {
+        d.origins.push_back(static_cast<std::uint32_t>(k.first));
+        d.sequences.push_back(k.second);
+      }
+    }
+    digest_pub_.publish(d);
+  }
+
+  // A neighbour's digest: re-send the own observations it has not fused.
+  void onDigest(const mapnbv_msgs::ObservationDigest& d) {
+    if (static_cast<int>(d.robot_id) == robot_id_) return;
+    if (d.origins.size() != d.sequences.size()) {
+      NODELET_ERROR("fusion: digest from robot %u has %zu origins but %zu sequences; ignored", d.robot_id,
+                    d.origins.size(), d.sequences.size());
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++rejected_;
+      return;
+    }
+    std::vector<mapnbv_msgs::Observation::ConstPtr> resend;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::set<std::uint64_t> has;
+      for (size_t k = 0; k < d.origins.size(); ++k)
+        if (static_cast<int>(d.origins[k]) == robot_id_) has.insert(d.sequences[k]);
+      const ros::WallTime now = ros::WallTime::now();
+      for (const auto& kv : own_messages_) {
+        if (static_cast<int>(resend.size()) >= resend_batch_) break;
+        if (has.count(kv.first)) continue;
+        ros::WallTime& last = last_resent_[kv.first];
+        if (!last.isZero() && (now - last).toSec() < resend_period_) continue;
+        last = now;
+        resend.push_back(kv.second);
+      }
+      resent_ += resend.size();
+    }
+    for (const auto& m : resend) share_pub_.publish(m);
+    if (!resend.empty())
+      NODELET_DEBUG("fusion %d: re-sent %zu observations robot %u lacks", robot_id_, resend.size(), d.robot_id);
   }
 
   void publishOccupied(const ros::Time& stamp) {
@@ -171,6 +239,14 @@ class FusionNodelet : public nodelet::Nodelet {
   std::uint64_t updates_ = 0;
   ros::Time last_stamp_;
   std::uint32_t rejected_ = 0;
+  double digest_period_ = 1.0, resend_period_ = 2.0;
+  int resend_batch_ = 4;
+  ros::Publisher digest_pub_;
+  ros::Subscriber digest_sub_;
+  ros::WallTimer digest_timer_;
+  std::map<std::uint64_t, mapnbv_msgs::Observation::ConstPtr> own_messages_;  // by sequence
+  std::map<std::uint64_t, ros::WallTime> last_resent_;
+  std::uint64_t resent_ = 0;
 };
 
 }  // namespace mapnbv_ros

@@ -7,7 +7,8 @@
 // The subgraph is the set of robots whose beacons arrive (the relay delivers only in range).
 //
 // Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
-// inbox/beacons. Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
+// inbox/beacons. With ~resend_claims the latest claim goes out again with every beacon (lossy
+// links). Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
 // outbox/beacons, planner_status, and visualization (latched MarkerArray of each round's
 // candidates, chosen view and path, for rviz; ~visualization/enabled, ~visualization/arrow_length).
 #include <geometry_msgs/PoseStamped.h>
@@ -72,6 +73,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.get("neighbour_observation_timeout", &neighbour_observation_timeout_);
       p.get("prediction_timeout", &prediction_timeout_);
       p.get("beacon_period", &beacon_period_);
+      p.get("resend_claims", &resend_claims_);
       p.get("results_dir", &results_dir_);
       double object_size = 20.0, voxel_size_ratio = 0.01;
       p.get("object_size", &object_size);
@@ -200,6 +202,14 @@ class PlannerNodelet : public nodelet::Nodelet {
       b.pose = state_.pose;
     }
     beacon_pub_.publish(b);
+    // The latest claim again with every beacon: a lossy link loses copies, not decisions.
+    mapnbv_msgs::Claim c;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      if (!resend_claims_ || !have_claim_ || stopped_) return;
+      c = last_claim_;
+    }
+    claim_pub_.publish(c);
   }
 
   void run() {
@@ -392,6 +402,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     } else {
       c.view = state_.pose;
     }
+    last_claim_ = c;
+    have_claim_ = true;
     claim_pub_.publish(c);
   }
 
@@ -477,6 +489,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   mapnbv_msgs::FusionStatus fusion_;
   mapnbv_msgs::RobotState state_;
   bool have_fusion_ = false, have_state_ = false, stopped_ = false;
+  bool resend_claims_ = true, have_claim_ = false;
+  mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
   mapnbv_msgs::OctomapBinary::ConstPtr octomap_;

@@ -41,7 +41,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
   }
   {
     ConfigReader r = ConfigReader::fromFile(config_dir + "/fusion.yaml");
-    ignoreKeys(r, {"world_frame", "octomap_every"});
+    ignoreKeys(r, {"world_frame", "octomap_every", "digest_period", "resend_period", "resend_batch"});  // ROS only
     mc.fusion = FusionConfig::fromConfig(r);
     mc.fusion.object_size = 0.0;  // from the scene
     r.rejectUnknownKeys();
@@ -54,7 +54,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
   {
     ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml");
     ignoreKeys(r, {"world_frame", "claim_timeout", "neighbour_timeout", "observation_timeout",
-                   "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "voxel_size_ratio",
+                   "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "resend_claims", "voxel_size_ratio",
                    "results_dir"});
     r.get("tau", &mc.stopping.tau);
     r.get("max_iterations", &mc.stopping.max_iterations);

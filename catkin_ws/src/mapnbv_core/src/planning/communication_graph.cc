@@ -6,7 +6,18 @@
 
 namespace mapnbv {
 
+bool CommunicationPartition::together(int a, int b) const {
+  for (const auto& g : groups)
+    if (std::find(g.begin(), g.end(), a) != g.end()) return std::find(g.begin(), g.end(), b) != g.end();
+  return false;
+}
+
 std::vector<std::vector<int>> communicationSubgraphs(const std::vector<Eigen::Vector3d>& positions, double range) {
+  return communicationSubgraphs(positions, range, {}, 0.0);
+}
+
+std::vector<std::vector<int>> communicationSubgraphs(const std::vector<Eigen::Vector3d>& positions, double range,
+                                                     const std::vector<CommunicationPartition>& partitions, double t) {
   const int n = static_cast<int>(positions.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -17,7 +28,10 @@ std::vector<std::vector<int>> communicationSubgraphs(const std::vector<Eigen::Ve
   const bool all = !(range > 0.0) || std::isinf(range);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      if (all || (positions[i] - positions[j]).norm() <= range) parent[find(i)] = find(j);
+      if ((all || (positions[i] - positions[j]).norm() <= range) &&
+          std::all_of(partitions.begin(), partitions.end(),
+                      [&](const CommunicationPartition& p) { return !p.active(t) || p.together(i, j); }))
+        parent[find(i)] = find(j);
   std::vector<std::vector<int>> groups;
   std::vector<int> group_of(n, -1);
   for (int i = 0; i < n; ++i) {  // i ascending: groups come out ordered by lowest id, members sorted

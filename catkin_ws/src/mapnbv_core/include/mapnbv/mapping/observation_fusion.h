@@ -61,6 +61,8 @@ class ObservationFusion {
   // Highest capture sequence integrated per robot id (observations missed while out of range
   // leave gaps in the counts; the latest sequence says how recent a neighbour's data is).
   const std::map<int, std::uint64_t>& latestSequencePerRobot() const { return latest_; }
+  // Every (robot id, capture sequence) integrated, sorted.
+  const std::set<std::pair<int, std::uint64_t>>& integrated() const { return integrated_; }
   const FusionConfig& config() const { return config_; }
 
  private:
