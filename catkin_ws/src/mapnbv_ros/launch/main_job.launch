@@ -12,6 +12,7 @@
   <arg name="comm_latency" default="0.0"/>
   <arg name="results_dir"/>
   <arg name="rviz" default="false"/>  <!-- true: rviz with a generated team configuration -->
+  <arg name="robots" default="true"/>  <!-- false: base station only; robots on their own hosts -->
   <include file="$(dirname)/sim_team.launch" pass_all_args="true"/>
   <node pkg="mapnbv_ros" type="mission_monitor" name="mission_monitor" output="screen" required="true">
     <rosparam command="load" file="$(arg config_dir)/mission.yaml"/>

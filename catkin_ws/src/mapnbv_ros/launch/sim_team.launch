@@ -1,6 +1,8 @@
 <!-- A simulated team on simulated time: the simulator (all robots), the communication relay,
      and per robot perception, prediction and (planner:=true) the MAP-NBV planner; rviz:=true
-     opens rviz with a configuration generated for the team (scripts/rviz_launcher.py). -->
+     opens rviz with a configuration generated for the team (scripts/rviz_launcher.py).
+     robots:=false starts only the simulator and the relay (the base station), for robots that
+     run on their own hosts (launch_scripts/robot_host.sh). -->
 <launch>
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="scene" default="$(arg config_dir)/default_scene.yaml"/>
@@ -14,6 +16,7 @@
   <arg name="comm_latency" default="0.0"/>
   <arg name="results_dir" default=""/>
   <arg name="rviz" default="false"/>
+  <arg name="robots" default="true"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
     <param name="config_file" value="$(arg scene)"/>
@@ -29,7 +32,7 @@
     <param name="latency" value="$(arg comm_latency)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <include file="$(dirname)/team.launch">
+  <include if="$(arg robots)" file="$(dirname)/team.launch">
     <arg name="num_robots" value="$(arg num_robots)"/>
     <arg name="object_size" value="$(arg object_size)"/>
     <arg name="motion_mode" value="$(arg motion_mode)"/>

@@ -1,0 +1,158 @@
+#!/usr/bin/python3
+"""Robots as separate hosts: each robot's nodes run in a network namespace of their own (a veth
+into a test bridge, addresses 10.213.N.0/24 made up by this test; nothing else is touched) and
+in a process group of their own, started by launch_scripts/robot_host.sh with ROS_MASTER_URI
+and ROS_IP, while the base station (ROS master, simulator, relay, mission monitor) runs on the
+bridge's address. The mission must end with a report, every robot's nodes must be registered
+at its own address, and the robots' processes must live in their namespaces. Needs root (ip
+netns); without it the test fails and says so."""
+import csv
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+import xmlrpc.client
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+from mapnbv_test_utils import free_port  # noqa: E402
+SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
+NUM_ROBOTS = 2
+
+
+def ip(*args):
+    subprocess.run(["ip"] + list(args), check=True, capture_output=True, text=True)
+
+
+class TestNetwork:
+    """A bridge with the base station's address and one namespace per robot."""
+
+    def __init__(self, num_robots):
+        tag = os.getpid() % 100000
+        self.subnet = "10.213.%d" % (20 + os.getpid() % 200)
+        self.bridge = "mnbv%dbr" % tag
+        self.base_ip = self.subnet + ".1"
+        self.robots = []  # (namespace, ip)
+        try:
+            ip("link", "add", self.bridge, "type", "bridge")
+            ip("addr", "add", self.base_ip + "/24", "dev", self.bridge)
+            ip("link", "set", self.bridge, "up")
+            for i in range(num_robots):
+                ns, a, b = "mnbv%d_r%d" % (tag, i), "mnbv%dr%da" % (tag, i), "mnbv%dr%db" % (tag, i)
+                addr = "%s.%d" % (self.subnet, 10 + i)
+                ip("netns", "add", ns)
+                self.robots.append((ns, addr))
+                ip("link", "add", a, "type", "veth", "peer", "name", b)
+                ip("link", "set", a, "master", self.bridge, "up")
+                ip("link", "set", b, "netns", ns)
+                ip("-n", ns, "addr", "add", addr + "/24", "dev", b)
+                ip("-n", ns, "link", "set", b, "up")
+                ip("-n", ns, "link", "set", "lo", "up")
+        except (subprocess.CalledProcessError, FileNotFoundError) as e:
+            self.close()
+            raise AssertionError("cannot build the test network (this test needs root and iproute2 for ip netns "
+                                 "and veth): %s %s" % (e, getattr(e, "stderr", "") or "")) from None
+
+    def close(self):
+        for ns, _ in self.robots:
+            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
+        subprocess.run(["ip", "link", "del", self.bridge], capture_output=True)  # takes the veths along
+
+
+def stop(p, timeout=15):
+    if p is None or p.poll() is not None:
+        return
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(p.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            p.wait(timeout)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+class SeparateHosts(unittest.TestCase):
+    def test_robots_on_their_own_hosts(self):
+        net = TestNetwork(NUM_ROBOTS)
+        out = tempfile.mkdtemp(prefix="mapnbv_hosts_")
+        base, robots = None, []
+        try:
+            port = free_port()
+            master = "http://%s:%d" % (net.base_ip, port)
+            env = dict(os.environ, ROS_MASTER_URI=master, ROS_IP=net.base_ip)
+            base_log = open(os.path.join(out, "base_station.log"), "w")
+            base = subprocess.Popen(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "robots:=false",
+                                     "num_robots:=%d" % NUM_ROBOTS, "scene:=" + SCENE, "seed:=3",
+                                     "results_dir:=" + os.path.join(out, "results")],
+                                    env=env, stdout=base_log, stderr=subprocess.STDOUT, start_new_session=True)
+            api = xmlrpc.client.ServerProxy(master)
+            deadline = time.time() + 60
+            while time.time() < deadline:  # the base station's parameters are up (use_sim_time)
+                try:
+                    if api.hasParam("/test", "/use_sim_time")[2]:
+                        break
+                except OSError:
+                    pass
+                time.sleep(0.3)
+            else:
+                self.fail("the base station did not come up on %s" % master)
+            for i, (ns, addr) in enumerate(net.robots):
+                log = open(os.path.join(out, "robot_%d.log" % i), "w")
+                robots.append(subprocess.Popen(
+                    ["ip", "netns", "exec", ns, "env", "ROS_MASTER_URI=" + master, "ROS_IP=" + addr,
+                     "bash", os.path.join(REPO, "launch_scripts", "robot_host.sh"), str(i)],
+                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
+            summary = os.path.join(out, "results", "summary.md")
+            registered = {}
+            in_namespace = {}
+            deadline = time.time() + 240
+            while time.time() < deadline and not os.path.exists(summary):
+                for i, (ns, addr) in enumerate(net.robots):
+                    if i not in registered:
+                        try:
+                            code, _, uri = api.lookupNode("/test", "/robot_%d/manager" % i)
+                            if code == 1:
+                                registered[i] = uri
+                        except OSError:
+                            pass
+                    if i not in in_namespace:
+                        pids = subprocess.run(["ip", "netns", "pids", ns], capture_output=True, text=True).stdout.split()
+                        if pids:
+                            in_namespace[i] = pids
+                if any(p.poll() is not None for p in robots) or base.poll() is not None:
+                    break
+                time.sleep(0.5)
+            logs = "".join(open(os.path.join(out, f)).read()[-1500:] for f in sorted(os.listdir(out)) if f.endswith(".log"))
+            self.assertTrue(os.path.exists(summary), "the mission did not end with a report:\n" + logs)
+            for i, (ns, addr) in enumerate(net.robots):
+                self.assertIn(i, registered, "robot %d's manager never registered" % i)
+                self.assertEqual(re.match(r"http://([^:/]+):", registered[i]).group(1), addr,
+                                 "robot %d's nodes are not at its own address: %s" % (i, registered[i]))
+                self.assertIn(i, in_namespace, "no process in robot %d's namespace %s" % (i, ns))
+                self.assertNotEqual(os.getpgid(robots[i].pid), os.getpgid(base.pid))
+            with open(os.path.join(out, "results", "metrics.csv")) as f:
+                rows = list(csv.DictReader(f))
+            for i in range(NUM_ROBOTS):
+                mine = [r for r in rows if int(r["robot_id"]) == i]
+                self.assertTrue(any(r["status"] == "chosen" for r in mine), "robot %d chose no view: %s" % (i, mine))
+                self.assertEqual(mine[-1]["status"], "stopped", "robot %d did not stop: %s" % (i, mine))
+        finally:
+            for p in robots:
+                stop(p)
+            stop(base)
+            net.close()
+            shutil.rmtree(out, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    import rosunit
+    rosunit.unitrun("mapnbv_integration_tests", "separate_hosts", SeparateHosts, sysargs=sys.argv)
