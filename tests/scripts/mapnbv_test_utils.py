@@ -1,8 +1,11 @@
 """Helpers shared by the command-line test scenarios (each starts its own ROS master)."""
 import csv
 import os
+import signal
 import socket
 import subprocess
+import time
+import xmlrpc.client
 
 
 def free_port():
@@ -31,3 +34,84 @@ def run_ros_mission(out_dir, scene, seed, num_robots=2, motion_mode="fly", timeo
         raise AssertionError("mission did not finish:\n" + (p.stdout + p.stderr)[-3000:])
     with open(os.path.join(out_dir, "metrics.csv")) as f:
         return list(csv.DictReader(f))
+
+
+def ip(*args):
+    subprocess.run(["ip"] + list(args), check=True, capture_output=True, text=True)
+
+
+class TestNetwork:
+    """A test network: a bridge with the base station's address (10.213.N.1) and one network
+    namespace per robot (10.213.N.10 + i) on a veth into it. Needs root; raises AssertionError
+    naming what failed otherwise. close() removes all of it."""
+
+    def __init__(self, num_robots):
+        tag = os.getpid() % 100000
+        self.subnet = "10.213.%d" % (20 + os.getpid() % 200)
+        self.bridge = "mnbv%dbr" % tag
+        self.base_ip = self.subnet + ".1"
+        self.robots = []  # (namespace, ip)
+        try:
+            ip("link", "add", self.bridge, "type", "bridge")
+            ip("addr", "add", self.base_ip + "/24", "dev", self.bridge)
+            ip("link", "set", self.bridge, "up")
+            for i in range(num_robots):
+                ns, a, b = "mnbv%d_r%d" % (tag, i), "mnbv%dr%da" % (tag, i), "mnbv%dr%db" % (tag, i)
+                addr = "%s.%d" % (self.subnet, 10 + i)
+                ip("netns", "add", ns)
+                self.robots.append((ns, addr))
+                ip("link", "add", a, "type", "veth", "peer", "name", b)
+                ip("link", "set", a, "master", self.bridge, "up")
+                ip("link", "set", b, "netns", ns)
+                ip("-n", ns, "addr", "add", addr + "/24", "dev", b)
+                ip("-n", ns, "link", "set", b, "up")
+                ip("-n", ns, "link", "set", "lo", "up")
+        except (subprocess.CalledProcessError, FileNotFoundError) as e:
+            self.close()
+            raise AssertionError("cannot build the test network (this test needs root and iproute2 for ip netns "
+                                 "and veth): %s %s" % (e, getattr(e, "stderr", "") or "")) from None
+
+    def kill(self, robot):
+        """Kills every process in the robot's namespace (the robot host dies); their pids."""
+        ns = self.robots[robot][0]
+        pids = [int(p) for p in subprocess.run(["ip", "netns", "pids", ns], capture_output=True, text=True).stdout.split()]
+        for p in pids:
+            try:
+                os.kill(p, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        return pids
+
+    def close(self):
+        for ns, _ in self.robots:
+            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
+        subprocess.run(["ip", "link", "del", self.bridge], capture_output=True)  # takes the veths along
+
+
+def stop(p, timeout=15):
+    if p is None or p.poll() is not None:
+        return
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(p.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            p.wait(timeout)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def wait_for_param(master, name, timeout):
+    """True once the ROS master at `master` has parameter `name` (e.g. a launch file is up)."""
+    api = xmlrpc.client.ServerProxy(master)
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        try:
+            if api.hasParam("/test", name)[2]:
+                return True
+        except OSError:
+            pass
+        time.sleep(0.3)
+    return False

@@ -10,7 +10,6 @@ import csv
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -21,63 +20,9 @@ import xmlrpc.client
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import free_port  # noqa: E402
+from mapnbv_test_utils import TestNetwork, free_port, stop, wait_for_param  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 NUM_ROBOTS = 2
-
-
-def ip(*args):
-    subprocess.run(["ip"] + list(args), check=True, capture_output=True, text=True)
-
-
-class TestNetwork:
-    """A bridge with the base station's address and one namespace per robot."""
-
-    def __init__(self, num_robots):
-        tag = os.getpid() % 100000
-        self.subnet = "10.213.%d" % (20 + os.getpid() % 200)
-        self.bridge = "mnbv%dbr" % tag
-        self.base_ip = self.subnet + ".1"
-        self.robots = []  # (namespace, ip)
-        try:
-            ip("link", "add", self.bridge, "type", "bridge")
-            ip("addr", "add", self.base_ip + "/24", "dev", self.bridge)
-            ip("link", "set", self.bridge, "up")
-            for i in range(num_robots):
-                ns, a, b = "mnbv%d_r%d" % (tag, i), "mnbv%dr%da" % (tag, i), "mnbv%dr%db" % (tag, i)
-                addr = "%s.%d" % (self.subnet, 10 + i)
-                ip("netns", "add", ns)
-                self.robots.append((ns, addr))
-                ip("link", "add", a, "type", "veth", "peer", "name", b)
-                ip("link", "set", a, "master", self.bridge, "up")
-                ip("link", "set", b, "netns", ns)
-                ip("-n", ns, "addr", "add", addr + "/24", "dev", b)
-                ip("-n", ns, "link", "set", b, "up")
-                ip("-n", ns, "link", "set", "lo", "up")
-        except (subprocess.CalledProcessError, FileNotFoundError) as e:
-            self.close()
-            raise AssertionError("cannot build the test network (this test needs root and iproute2 for ip netns "
-                                 "and veth): %s %s" % (e, getattr(e, "stderr", "") or "")) from None
-
-    def close(self):
-        for ns, _ in self.robots:
-            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
-        subprocess.run(["ip", "link", "del", self.bridge], capture_output=True)  # takes the veths along
-
-
-def stop(p, timeout=15):
-    if p is None or p.poll() is not None:
-        return
-    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
-        try:
-            os.killpg(p.pid, sig)
-        except ProcessLookupError:
-            return
-        try:
-            p.wait(timeout)
-            return
-        except subprocess.TimeoutExpired:
-            continue
 
 
 class SeparateHosts(unittest.TestCase):
@@ -95,16 +40,7 @@ class SeparateHosts(unittest.TestCase):
                                      "results_dir:=" + os.path.join(out, "results")],
                                     env=env, stdout=base_log, stderr=subprocess.STDOUT, start_new_session=True)
             api = xmlrpc.client.ServerProxy(master)
-            deadline = time.time() + 60
-            while time.time() < deadline:  # the base station's parameters are up (use_sim_time)
-                try:
-                    if api.hasParam("/test", "/use_sim_time")[2]:
-                        break
-                except OSError:
-                    pass
-                time.sleep(0.3)
-            else:
-                self.fail("the base station did not come up on %s" % master)
+            self.assertTrue(wait_for_param(master, "/use_sim_time", 60), "the base station did not come up on %s" % master)
             for i, (ns, addr) in enumerate(net.robots):
                 log = open(os.path.join(out, "robot_%d.log" % i), "w")
                 robots.append(subprocess.Popen(

@@ -19,7 +19,8 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Thin ROS layer: parameter mapping, message conversions, the simulator front end, rviz markers.
-add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc)
+add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc
+  src/robot_state_store.cc)
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 
@@ -43,6 +44,8 @@ target_link_libraries(communication_relay mapnbv_ros ${catkin_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
+  catkin_add_gtest(test_robot_state_store test/test_robot_state_store.cc)
+  target_link_libraries(test_robot_state_store mapnbv_ros ${catkin_LIBRARIES} gtest_main)
   catkin_add_gtest(test_visualization test/test_visualization.cc)
   target_link_libraries(test_visualization mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()

@@ -9,16 +9,21 @@
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="model_path" default="$(dirname)/../../../../models_onnx/completion.onnx"/>
   <arg name="results_dir" default=""/>
+  <!-- Kept on disk so that a restarted robot resumes (fused observations, capture counter,
+       planner round) instead of starting from nothing; empty: nothing kept. -->
+  <arg name="state_dir" default=""/>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="depth_segmentation" args="load mapnbv_ros/DepthSegmentation manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/segmentation.yaml"/>
       <param name="robot_id" value="$(arg id)"/>
+      <param name="state_dir" value="$(arg state_dir)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="fusion" args="load mapnbv_ros/Fusion manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/fusion.yaml"/>
       <param name="robot_id" value="$(arg id)"/>
       <param name="object_size" value="$(arg object_size)"/>
+      <param name="state_dir" value="$(arg state_dir)"/>
       <remap from="observation_out" to="outbox/observations"/>
       <remap from="neighbour_observations" to="inbox/observations"/>
       <remap from="digest_out" to="outbox/digests"/>
@@ -34,6 +39,7 @@
       <param name="motion_mode" value="$(arg motion_mode)"/>
       <param name="object_size" value="$(arg object_size)"/>
       <param name="results_dir" value="$(arg results_dir)"/>
+      <param name="state_dir" value="$(arg state_dir)"/>
     </node>
   </group>
 </launch>

@@ -2,7 +2,9 @@
 // mapnbv_msgs/Observation (object-only cloud, scene cloud, free rays) in the world frame.
 //
 // Subscribes camera/depth/image_raw, camera/depth/camera_info, camera/label/image_raw (if
-// ~use_labels). Publishes observation, segmented_cloud (PointCloud2, for rviz).
+// ~use_labels). Publishes observation, segmented_cloud (PointCloud2, for rviz). With ~state_dir
+// the capture sequence number survives a restart (robot_state_store.h), so observations taken
+// after it are not mistaken for ones already fused.
 #include <mapnbv_msgs/Observation.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/exact_time.h>
@@ -19,6 +21,7 @@
 
 #include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
 
 namespace mapnbv_ros {
@@ -44,12 +47,30 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
       params.get("world_frame", &world_frame_);
       params.get("mask_is_target", &mask_is_target_);
       params.get("tf_timeout", &tf_timeout_);
+      params.get("state_dir", &state_dir_);
       config_ = mapnbv::SegmentationConfig::fromConfig(params);  // rejects unknown keys
       params.checkNonNegative("robot_id", robot_id_);
       params.checkPositive("tf_timeout", tf_timeout_);
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("depth segmentation: %s", e.what());
       throw;
+    }
+    if (!state_dir_.empty()) {
+      try {
+        store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
+        const std::string saved = store_->loadText("capture_sequence");
+        if (!saved.empty()) {
+          try {
+            sequence_ = std::stoull(saved);
+          } catch (const std::exception&) {
+            throw mapnbv::InputError(store_->dir() + "/capture_sequence", "expected the next capture number, got '" + saved + "'");
+          }
+          NODELET_INFO("depth segmentation for robot %d: resumed at capture %lu", robot_id_, static_cast<unsigned long>(sequence_));
+        }
+      } catch (const mapnbv::InputError& e) {
+        NODELET_FATAL("depth segmentation: %s", e.what());
+        throw;
+      }
     }
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -128,6 +149,13 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
       obs.scene_cloud = toPointCloud2(s.scene_points, world_frame_, obs.header.stamp);
       obs.free_ray_ends = toPointCloud2(s.free_rays_end, world_frame_, obs.header.stamp);
       if (cloud_pub_.getNumSubscribers() > 0) cloud_pub_.publish(obs.object_cloud);
+      if (store_) {
+        try {
+          store_->saveText("capture_sequence", std::to_string(sequence_));
+        } catch (const mapnbv::InputError& e) {
+          NODELET_ERROR_THROTTLE(10.0, "depth segmentation: %s", e.what());
+        }
+      }
       observation_pub_.publish(obs);
       NODELET_DEBUG("robot %d observation %lu: %zu object points, %d invalid pixels", robot_id_,
                     static_cast<unsigned long>(obs.sequence), s.object_points.size(), s.dropped_invalid);
@@ -142,6 +170,8 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
   double tf_timeout_ = 2.0;
   mapnbv::SegmentationConfig config_;
   std::uint64_t sequence_ = 0;
+  std::string state_dir_;
+  std::unique_ptr<RobotStateStore> store_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher observation_pub_, cloud_pub_;

@@ -8,7 +8,8 @@
 // (mapnbv_msgs/ObservationDigest every ~digest_period wall s: what is fused here; subscribed as
 // neighbour_digests, a neighbour's digest makes us re-send the own observations it lacks, at most
 // ~resend_batch per digest and each at most once per ~resend_period: lost messages are repaired,
-// late joiners catch up), and for rviz
+// late joiners catch up; with ~state_dir every fused observation is also kept on disk and a
+// restarted robot resumes from them, robot_state_store.h), and for rviz
 // octomap_occupied (latched PointCloud2 of the occupied cells' centres at the OctoMap's
 // resolution, world frame; built every ~visualization/octomap_every updates while someone
 // listens, at most ~visualization/max_cells cells).
@@ -25,6 +26,7 @@
 
 #include "mapnbv/mapping/observation_fusion.h"
 #include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
 #include "mapnbv_ros/visualization.h"
 
@@ -41,6 +43,7 @@ class FusionNodelet : public nodelet::Nodelet {
       params.get("world_frame", &world_frame_);
       params.get("octomap_every", &octomap_every_);
       params.get("digest_period", &digest_period_);
+      params.get("state_dir", &state_dir_);
       params.get("resend_period", &resend_period_);
       params.get("resend_batch", &resend_batch_);
       config = mapnbv::FusionConfig::fromConfig(params);
@@ -63,6 +66,14 @@ class FusionNodelet : public nodelet::Nodelet {
       throw;
     }
     fusion_ = std::make_unique<mapnbv::ObservationFusion>(config);
+    if (!state_dir_.empty()) {
+      try {
+        store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
+      } catch (const mapnbv::InputError& e) {
+        NODELET_FATAL("fusion: %s", e.what());
+        throw;
+      }
+    }
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("fused_cloud", 2, true);
     octomap_pub_ = nh.advertise<mapnbv_msgs::OctomapBinary>("octomap", 2, true);
     status_pub_ = nh.advertise<mapnbv_msgs::FusionStatus>("fusion_status", 10, true);
@@ -82,6 +93,7 @@ class FusionNodelet : public nodelet::Nodelet {
                                                                  [this](const mapnbv_msgs::ObservationDigest::ConstPtr& m) { onDigest(*m); });
       digest_timer_ = nh.createWallTimer(ros::WallDuration(digest_period_), [this](const ros::WallTimerEvent&) { sendDigest(); });
     }
+    if (store_) restoreState();
     NODELET_INFO("fusion for robot %d: voxel %.3f m, octomap %.3f m (object size %.2f m)", robot_id_,
                  config.effectiveVoxelSize(), config.effectiveOctomapResolution(), config.object_size);
   }
@@ -90,9 +102,25 @@ class FusionNodelet : public nodelet::Nodelet {
     if (!own && static_cast<int>(msg->robot_id) == robot_id_) return;  // our own, echoed back
     if (own && static_cast<int>(msg->robot_id) != robot_id_) {
       NODELET_ERROR("fusion: own observation topic carries robot_id %u, expected %d; dropped", msg->robot_id, robot_id_);
+      std::lock_guard<std::mutex> lock(mutex_);
       ++rejected_;
       return;
     }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!integrateLocked(msg, own)) return;
+    if (store_) {
+      try {
+        store_->appendObservation(*msg);
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR_THROTTLE(10.0, "fusion: %s; the observation is fused but not kept for a restart", e.what());
+      }
+    }
+    if (own) share_pub_.publish(msg);
+    publishNewState(msg->header.stamp);
+  }
+
+  // Converts and fuses one observation (lock held); false if rejected or already fused.
+  bool integrateLocked(const mapnbv_msgs::Observation::ConstPtr& msg, bool own) {
     mapnbv::Observation obs;
     try {
       obs.robot_id = static_cast<int>(msg->robot_id);
@@ -108,21 +136,40 @@ class FusionNodelet : public nodelet::Nodelet {
     } catch (const mapnbv::InputError& e) {
       NODELET_ERROR("fusion: rejected observation from robot %u: %s", msg->robot_id, e.what());
       ++rejected_;
-      return;
+      return false;
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!fusion_->integrate(obs)) return;  // duplicate delivery
-    if (own) {
-      own_messages_[msg->sequence] = msg;  // kept to repair neighbours that lost it
-      share_pub_.publish(msg);
-    }
+    if (!fusion_->integrate(obs)) return false;  // duplicate delivery
+    if (own) own_messages_[msg->sequence] = msg;  // kept to repair neighbours that lost it
     ++updates_;
-    // Each fused state gets its own, increasing stamp (observations can arrive out of stamp
-    // order): cloud, OctoMap and status of one state share it, so consumers can match them.
-    ros::Time stamp = msg->header.stamp;
+    return true;
+  }
+
+  // Each fused state gets its own, increasing stamp (observations can arrive out of stamp
+  // order): cloud, OctoMap and status of one state share it, so consumers can match them.
+  void publishNewState(ros::Time stamp) {
     if (stamp <= last_stamp_) stamp = last_stamp_ + ros::Duration(0, 1000);
     last_stamp_ = stamp;
     publish(stamp);
+  }
+
+  // A restart: fuse what this robot had gathered before (its own captures and its neighbours').
+  void restoreState() {
+    const RobotStateStore::Loaded loaded = store_->loadObservations();
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::size_t fused = 0;
+    ros::Time newest;
+    for (const auto& m : loaded.observations) {
+      if (integrateLocked(m, static_cast<int>(m->robot_id) == robot_id_)) ++fused;
+      newest = std::max(newest, m->header.stamp);
+    }
+    if (loaded.bytes_dropped > 0)
+      NODELET_WARN("fusion: %s/observations.bin ends in %zu bytes that are not a complete observation (a crash while "
+                   "writing); the %zu before them are kept", store_->dir().c_str(), loaded.bytes_dropped,
+                   loaded.observations.size());
+    if (fused == 0) return;
+    NODELET_INFO("fusion for robot %d: resumed from %s: %zu observations (%zu own), %zu points", robot_id_,
+                 store_->dir().c_str(), fused, own_messages_.size(), fusion_->pointsSeen());
+    publishNewState(newest);
   }
 
   void publish(const ros::Time& stamp) {
@@ -245,6 +292,8 @@ class FusionNodelet : public nodelet::Nodelet {
   ros::Subscriber digest_sub_;
   ros::WallTimer digest_timer_;
   std::map<std::uint64_t, mapnbv_msgs::Observation::ConstPtr> own_messages_;  // by sequence
+  std::string state_dir_;
+  std::unique_ptr<RobotStateStore> store_;
   std::map<std::uint64_t, ros::WallTime> last_resent_;
   std::uint64_t resent_ = 0;
 };

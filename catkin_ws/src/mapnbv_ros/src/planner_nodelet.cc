@@ -8,7 +8,9 @@
 //
 // Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
 // inbox/beacons. With ~resend_claims the latest claim goes out again with every beacon (lossy
-// links). Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
+// links). A capture that is taken but never fused (lost while this robot's nodes were down)
+// is asked for again after ~recapture_timeout. With ~state_dir the round, the novelty baseline
+// and the stop are kept on disk (planner_state.yaml) and a restarted planner resumes there. Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
 // outbox/beacons, planner_status, and visualization (latched MarkerArray of each round's
 // candidates, chosen view and path, for rviz; ~visualization/enabled, ~visualization/arrow_length).
 #include <geometry_msgs/PoseStamped.h>
@@ -39,6 +41,7 @@
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/novelty.h"
 #include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
 #include "mapnbv_ros/visualization.h"
 
@@ -74,6 +77,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.get("prediction_timeout", &prediction_timeout_);
       p.get("beacon_period", &beacon_period_);
       p.get("resend_claims", &resend_claims_);
+      p.get("recapture_timeout", &recapture_timeout_);
+      p.get("state_dir", &state_dir_);
       p.get("results_dir", &results_dir_);
       double object_size = 20.0, voxel_size_ratio = 0.01;
       p.get("object_size", &object_size);
@@ -107,7 +112,12 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.checkPositive("neighbour_observation_timeout", neighbour_observation_timeout_);
       p.checkPositive("prediction_timeout", prediction_timeout_);
       p.checkPositive("beacon_period", beacon_period_);
+      p.checkPositive("recapture_timeout", recapture_timeout_);
       planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
+      if (!state_dir_.empty()) {
+        store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
+        restoreState();
+      }
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("planner: %s", e.what());
       throw;
@@ -219,11 +229,28 @@ class PlannerNodelet : public nodelet::Nodelet {
       NODELET_WARN("planner %d: still waiting for the first fused capture", robot_id_);
     // Discovery: hear the beacons of robots in range before the first decision.
     waitFor(l, 2.5 * beacon_period_, [] { return false; });
-    std::size_t points_before = 0;
+    if (stopped_) {  // resumed after the stop: nothing left to do but say so
+      publishStatus("stopped", subgraph(), {}, {}, fusion_.points_seen, 1.0, nullptr);
+      l.unlock();
+      sendBeacon();
+      return;
+    }
+    std::size_t& points_before = points_before_;
     while (running_ && ros::ok()) {
       const std::uint32_t expected = round_ + 1;  // captures so far: the start plus one per round
+      auto last_request = std::chrono::steady_clock::now();
       if (!waitFor(l, observation_timeout_, [&] {
-            return state_.captures >= expected && !state_.moving && fusion_.own_observations >= expected && fused_;
+            if (state_.captures >= expected && !state_.moving && fusion_.own_observations >= expected && fused_) return true;
+            // Taken but not fused (the capture went to nodes that were down): take it again.
+            const auto now = std::chrono::steady_clock::now();
+            if (have_state_ && state_.captures >= expected && !state_.moving && fusion_.own_observations < expected &&
+                std::chrono::duration<double>(now - last_request).count() > recapture_timeout_) {
+              NODELET_WARN("planner %d: capture %u was taken but is not fused after %.0f s; capturing again", robot_id_,
+                           expected, recapture_timeout_);
+              last_request = now;
+              capture_pub_.publish(std_msgs::Empty());
+            }
+            return false;
           })) {
         if (!running_ || !ros::ok()) break;
         NODELET_WARN("planner %d: capture %u not fused after %.0f s; still waiting", robot_id_, expected, observation_timeout_);
@@ -249,6 +276,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       const double novelty = stopping_.novelty(points_before, points_now);
       if (round_ > 0 && stopping_.shouldStop(points_before, points_now, static_cast<int>(round_))) {
         stopped_ = true;
+        saveState();
         saveFinalModel();
         publishStatus("stopped", members, {}, {}, points_now, novelty, nullptr);
         NODELET_INFO("planner %d: stopped at round %u (novelty %.3f, %zu points)", robot_id_, round_, novelty, points_now);
@@ -350,12 +378,39 @@ class PlannerNodelet : public nodelet::Nodelet {
         return true;
       });
       ++round_;
+      saveState();
       if (chosen) sendGoal(decision.chosen());
       else capture_pub_.publish(std_msgs::Empty());  // hold: capture again where we are
     }
     // Tell the subgraph we are done.
     l.unlock();
     sendBeacon();
+  }
+
+  void saveState() {
+    if (!store_) return;
+    try {
+      store_->saveText("planner_state.yaml", "round: " + std::to_string(round_) + "\npoints_before: " +
+                                                 std::to_string(points_before_) + "\nstopped: " + (stopped_ ? "true" : "false") + "\n");
+    } catch (const mapnbv::InputError& e) {
+      NODELET_ERROR_THROTTLE(10.0, "planner %d: %s; a restart would begin again at round 0", robot_id_, e.what());
+    }
+  }
+
+  void restoreState() {
+    const std::string path = store_->dir() + "/planner_state.yaml";
+    if (store_->loadText("planner_state.yaml").empty()) return;
+    mapnbv::ConfigReader r = mapnbv::ConfigReader::fromFile(path);
+    int round = 0, points_before = 0;
+    r.require("round", &round);
+    r.require("points_before", &points_before);
+    r.require("stopped", &stopped_);
+    r.rejectUnknownKeys();
+    r.checkRange("round", round, 0, 1000000);
+    r.checkNonNegative("points_before", points_before);
+    round_ = static_cast<std::uint32_t>(round);
+    points_before_ = static_cast<std::size_t>(points_before);
+    NODELET_INFO("planner %d: resumed from %s at round %u%s", robot_id_, path.c_str(), round_, stopped_ ? " (stopped)" : "");
   }
 
   // Paper line 14: the robot's final model (its fused cloud holds its subgraph's observations);
@@ -490,6 +545,10 @@ class PlannerNodelet : public nodelet::Nodelet {
   mapnbv_msgs::RobotState state_;
   bool have_fusion_ = false, have_state_ = false, stopped_ = false;
   bool resend_claims_ = true, have_claim_ = false;
+  double recapture_timeout_ = 10.0;
+  std::string state_dir_;
+  std::unique_ptr<RobotStateStore> store_;
+  std::size_t points_before_ = 0;  // |S_{t-1}| for the novelty of the next round
   mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;

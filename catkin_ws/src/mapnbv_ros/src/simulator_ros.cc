@@ -292,6 +292,9 @@ void SimulatorRos::loop() {
     }
     for (auto& c : batch) {
       if (c.kind == Command::kCapture) {
+        // A requested capture takes one time step: its images get a stamp of their own with a
+        // transform published for it (a robot that restarted has none for older stamps).
+        stepOnce();
         captureAndPublish(c.robot);
       } else {
         try {
@@ -306,14 +309,18 @@ void SimulatorRos::loop() {
     bool moving = false;
     for (int i = 0; i < sim_->numRobots(); ++i) moving |= sim_->robot(i).moving;
     if (!moving) continue;
-    const std::vector<int> arrived = sim_->step();
-    publishClock();
-    publishPoses();
-    for (int i = 0; i < sim_->numRobots(); ++i) recordFlown(i, !sim_->robot(i).moving);
-    for (int id : arrived) {
-      if (cfg_.capture_on_arrival) captureAndPublish(id);
-      else publishState(id);
-    }
+    stepOnce();
+  }
+}
+
+void SimulatorRos::stepOnce() {
+  const std::vector<int> arrived = sim_->step();
+  publishClock();
+  publishPoses();
+  for (int i = 0; i < sim_->numRobots(); ++i) recordFlown(i, !sim_->robot(i).moving);
+  for (int id : arrived) {
+    if (cfg_.capture_on_arrival) captureAndPublish(id);
+    else publishState(id);
   }
 }
 

@@ -54,7 +54,8 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
   {
     ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml");
     ignoreKeys(r, {"world_frame", "claim_timeout", "neighbour_timeout", "observation_timeout",
-                   "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "resend_claims", "voxel_size_ratio",
+                   "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "resend_claims", "recapture_timeout",
+                   "voxel_size_ratio",
                    "results_dir"});
     r.get("tau", &mc.stopping.tau);
     r.get("max_iterations", &mc.stopping.max_iterations);

@@ -73,6 +73,7 @@ class SimulatorRos {
   ros::Time now() const;
   void publishClock();
   void publishPoses(bool record = true);
+  void stepOnce();  // one time step: clock, poses, arrivals
   void publishState(int id);
   // Appends the robot's pose to flown_path when it has moved flown_path_spacing since the last
   // pose (`arrived`: any move counts) and publishes it.
