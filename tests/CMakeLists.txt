@@ -3,7 +3,7 @@ project(mapnbv_integration_tests)
 set(CMAKE_CXX_STANDARD 17)
 find_package(catkin REQUIRED)
 catkin_package()
-catkin_install_python(PROGRAMS scripts/check_mission.py scripts/check_pitched_mission.py scripts/check_comm_faults.py scripts/check_prediction.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/check_mission.py scripts/check_pitched_mission.py scripts/check_comm_faults.py scripts/check_real_camera.py scripts/check_prediction.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(catkin REQUIRED COMPONENTS roscpp rostest sensor_msgs mapnbv_msgs mapnbv_core mapnbv_ros)
@@ -15,7 +15,7 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_${scenario} ${catkin_EXPORTED_TARGETS})
   endforeach()
   # Scenarios checked by a Python node (scripts/check_*.py).
-  foreach(scenario mission_two_robots mission_out_of_range mission_pitched_views comm_faults prediction_lowers_cd)
+  foreach(scenario mission_two_robots mission_out_of_range mission_pitched_views comm_faults real_camera_interface prediction_lowers_cd)
     add_rostest(${scenario}/${scenario}.test)
   endforeach()
   # Command-line scenarios (their own master, no roslaunch): Python unittest via rosunit.

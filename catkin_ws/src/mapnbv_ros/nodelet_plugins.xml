@@ -14,4 +14,7 @@
   <class name="mapnbv_ros/Planner" type="mapnbv_ros::PlannerNodelet" base_class_type="nodelet::Nodelet">
     <description>MAP-NBV planner of one robot: claims, sequential greedy by robot ID, RRT-Connect effort, novelty stop.</description>
   </class>
+  <class name="mapnbv_ros/RobotInterface" type="mapnbv_ros::RobotInterfaceNodelet" base_class_type="nodelet::Nodelet">
+    <description>A real robot's flight stack and streaming depth camera to the planner and perception (the simulator's role).</description>
+  </class>
 </library>

@@ -24,6 +24,7 @@
        launcher says so and the rest runs. -->
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

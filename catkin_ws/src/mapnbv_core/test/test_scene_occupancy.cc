@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "mapnbv/common/errors.h"
+
 #include "mapnbv/mapping/scene_occupancy.h"
 
 using namespace mapnbv;
@@ -32,6 +36,22 @@ TEST(SceneOccupancy, BinaryRoundTripKeepsStates) {
 }
 
 #include "mapnbv/mapping/observation_fusion.h"
+
+TEST(SceneOccupancy, MalformedBinaryIsRejectedBeforeOctoMapReadsIt) {
+  SceneOccupancy a(0.5);
+  a.insertScan(Eigen::Vector3d(0, 0, 0), {Point(5, 0, 0), Point(0, 4, 1)});
+  const std::string bin = a.toBinary();
+  ASSERT_GT(bin.size(), 4u);
+  EXPECT_NO_THROW(SceneOccupancy::fromBinary(bin, 0.5));
+  EXPECT_EQ(SceneOccupancy::fromBinary("", 0.5)->numOccupied(), 0u);  // an empty map
+  // Truncated: OctoMap itself would read on past the end and grow a tree of garbage.
+  EXPECT_THROW(SceneOccupancy::fromBinary(bin.substr(0, bin.size() - 1), 0.5), InputError);
+  EXPECT_THROW(SceneOccupancy::fromBinary(bin + "xx", 0.5), InputError);  // trailing bytes
+  // Every child an inner node, level after level: deeper than the tree's 16 levels.
+  EXPECT_THROW(SceneOccupancy::fromBinary(std::string(40, '\xff'), 0.5), InputError);
+  EXPECT_THROW(SceneOccupancy::fromBinary(bin, 0.0), InputError);
+  EXPECT_THROW(SceneOccupancy::fromBinary(bin, std::nan("")), InputError);
+}
 
 TEST(ObservationFusion, OwnAndNeighbourObservationsFuseOnce) {
   FusionConfig cfg;

@@ -4,6 +4,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -34,27 +35,27 @@ sensor_msgs::PointCloud2 toPointCloud2(const mapnbv::PointCloud& points, const s
 }
 
 mapnbv::PointCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg, const std::string& name) {
-  int offset[3] = {-1, -1, -1};
+  std::int64_t offset[3] = {-1, -1, -1};  // 64-bit: offsets and sizes come from the sender
   const char* names[3] = {"x", "y", "z"};
   for (const auto& f : msg.fields)
     for (int k = 0; k < 3; ++k)
       if (f.name == names[k]) {
         if (f.datatype != sensor_msgs::PointField::FLOAT32 || f.count != 1)
           throw InputError(name, "field '" + f.name + "' must be a single FLOAT32");
-        offset[k] = static_cast<int>(f.offset);
+        offset[k] = static_cast<std::int64_t>(f.offset);
       }
-  if (msg.width * msg.height == 0) return {};
+  if (static_cast<std::uint64_t>(msg.width) * msg.height == 0) return {};
   for (int k = 0; k < 3; ++k)
     if (offset[k] < 0) throw InputError(name, std::string("PointCloud2 has no '") + names[k] + "' field");
   if (msg.point_step < 12 || msg.is_bigendian)
     throw InputError(name, "expected little-endian points of at least 12 bytes, point_step=" + std::to_string(msg.point_step));
   for (int k = 0; k < 3; ++k)
-    if (offset[k] + 4 > static_cast<int>(msg.point_step)) throw InputError(name, "field offset beyond point_step");
+    if (offset[k] + 4 > static_cast<std::int64_t>(msg.point_step)) throw InputError(name, "field offset beyond point_step");
   const uint64_t need_row = static_cast<uint64_t>(msg.width) * msg.point_step;
   if (msg.row_step < need_row) throw InputError(name, "row_step smaller than width * point_step");
   if (static_cast<uint64_t>(msg.row_step) * msg.height > msg.data.size())
     throw InputError(name, "data is truncated: " + std::to_string(msg.data.size()) + " bytes for " +
-                               std::to_string(msg.width * msg.height) + " points");
+                               std::to_string(static_cast<std::uint64_t>(msg.width) * msg.height) + " points");
   mapnbv::PointCloud out;
   out.reserve(static_cast<size_t>(msg.width) * msg.height);
   for (uint32_t r = 0; r < msg.height; ++r)
@@ -171,13 +172,17 @@ sensor_msgs::Image toImage(const mapnbv::LabelImage& labels, const std::string& 
 
 mapnbv::DepthImage depthFromImage(const sensor_msgs::Image& msg) {
   namespace enc = sensor_msgs::image_encodings;
-  mapnbv::DepthImage out(msg.width, msg.height);
+  // The layout is checked before anything is allocated: width and height come from the sender.
+  if (msg.encoding == enc::TYPE_32FC1) checkLayout(msg, 4, "depth image");
+  else if (msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16) checkLayout(msg, 2, "depth image");
+  mapnbv::DepthImage out(msg.encoding == enc::TYPE_32FC1 || msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16
+                             ? msg.width : 0,
+                         msg.encoding == enc::TYPE_32FC1 || msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16
+                             ? msg.height : 0);
   if (msg.encoding == enc::TYPE_32FC1) {
-    checkLayout(msg, 4, "depth image");
     for (uint32_t v = 0; v < msg.height; ++v)
       std::memcpy(&out.data[static_cast<size_t>(v) * msg.width], msg.data.data() + static_cast<size_t>(v) * msg.step, msg.width * 4);
   } else if (msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16) {
-    checkLayout(msg, 2, "depth image");
     for (uint32_t v = 0; v < msg.height; ++v)
       for (uint32_t u = 0; u < msg.width; ++u) {
         uint16_t mm;

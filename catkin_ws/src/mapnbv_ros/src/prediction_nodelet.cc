@@ -15,15 +15,26 @@ namespace mapnbv_ros {
 class PredictionNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
+    mapnbv::PredictorConfig config;
     try {
       mapnbv::ConfigReader params = paramReader(getPrivateNodeHandle());
-      const mapnbv::PredictorConfig config = mapnbv::PredictorConfig::fromConfig(params);
+      config = mapnbv::PredictorConfig::fromConfig(params);
       params.rejectUnknownKeys();
+    } catch (const mapnbv::InputError& e) {  // a configuration mistake: fix it before flying
+      NODELET_FATAL("prediction: %s", e.what());
+      throw;
+    }
+    try {
       predictor_ = mapnbv::Predictor::create(config);
       NODELET_INFO("prediction: type '%s'", config.type.c_str());
     } catch (const mapnbv::InputError& e) {
-      NODELET_FATAL("prediction: %s", e.what());
-      throw;
+      // A missing, corrupt or wrong-shaped model: keep the robot useful without completion (the
+      // planner then plans on the observation alone, as IO-IP does) and say so loudly.
+      NODELET_ERROR("prediction: %s; predicting nothing (prediction = observation) until it is fixed", e.what());
+      mapnbv::PredictorConfig none;
+      none.type = "none";
+      predictor_ = mapnbv::Predictor::create(none);
+      degraded_ = true;
     }
     pub_ = nh.advertise<sensor_msgs::PointCloud2>("predicted_cloud", 2, true);
     union_pub_ = nh.advertise<sensor_msgs::PointCloud2>("predicted_union", 2, true);
@@ -35,6 +46,7 @@ class PredictionNodelet : public nodelet::Nodelet {
           return;
         }
         mapnbv::PointCloud predicted = predictor_->predict(observed);
+        if (degraded_) NODELET_WARN_THROTTLE(30.0, "prediction: no model loaded; publishing the observation as the prediction");
         pub_.publish(toPointCloud2(predicted, m->header.frame_id, m->header.stamp));
         if (union_pub_.getNumSubscribers() > 0) {  // observation + prediction, e.g. for rviz
           predicted.insert(predicted.end(), observed.begin(), observed.end());
@@ -46,6 +58,7 @@ class PredictionNodelet : public nodelet::Nodelet {
     });
   }
   std::unique_ptr<mapnbv::Predictor> predictor_;
+  bool degraded_ = false;  // the configured predictor could not be created
   ros::Publisher pub_, union_pub_;
   ros::Subscriber sub_;
 };

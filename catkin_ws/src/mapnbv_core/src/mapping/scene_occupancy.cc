@@ -1,5 +1,7 @@
 #include "mapnbv/mapping/scene_occupancy.h"
 
+#include <cmath>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -84,8 +86,40 @@ std::string SceneOccupancy::toBinary() const {
   return s.str();
 }
 
+namespace {
+// OctoMap's reader trusts its input: on a truncated stream it goes on with uninitialised bytes
+// and builds an unbounded tree, and it never checks the depth. So the stream is walked here
+// first, in OctoMap's binary layout: per node two bytes of 2-bit child codes (01 occupied leaf,
+// 10 free leaf, 11 inner node, 00 none), then the inner children's nodes in child order. Returns
+// the bytes one tree takes from `pos`, or 0 when the data is not a tree of at most `max_depth`.
+std::size_t binaryTreeSize(const std::string& data, std::size_t pos, int depth, int max_depth) {
+  if (pos + 2 > data.size()) return 0;
+  const auto b0 = static_cast<unsigned char>(data[pos]), b1 = static_cast<unsigned char>(data[pos + 1]);
+  std::size_t end = pos + 2;
+  for (int i = 0; i < 8; ++i) {
+    const unsigned char b = i < 4 ? b0 : b1;
+    const int k = (i % 4) * 2;
+    if (((b >> k) & 1) && ((b >> (k + 1)) & 1)) {  // inner child
+      if (depth + 1 >= max_depth) return 0;
+      const std::size_t n = binaryTreeSize(data, end, depth + 1, max_depth);
+      if (n == 0) return 0;
+      end += n;
+    }
+  }
+  return end - pos;
+}
+}  // namespace
+
 std::unique_ptr<SceneOccupancy> SceneOccupancy::fromBinary(const std::string& data, double resolution) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw InputError("octomap message", "resolution " + std::to_string(resolution) + " must be a positive number of metres");
   auto out = std::make_unique<SceneOccupancy>(resolution);
+  if (data.empty()) return out;  // an empty map
+  const std::size_t n = binaryTreeSize(data, 0, 0, static_cast<int>(out->tree_->getTreeDepth()));
+  if (n != data.size())
+    throw InputError("octomap message", n == 0 ? "binary data is not an OcTree (truncated, or deeper than the tree)"
+                                               : "binary data has " + std::to_string(data.size() - n) +
+                                                     " bytes after the tree");
   std::stringstream s(data);
   out->tree_->readBinaryData(s);
   if (s.fail() && !s.eof()) throw InputError("octomap message", "binary data could not be parsed");
