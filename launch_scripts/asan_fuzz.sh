@@ -3,7 +3,8 @@
 # builds mapnbv_msgs, mapnbv_core and mapnbv_ros with -fsanitize=address into a separate build
 # and devel space (catkin_ws/build_asan, catkin_ws/devel_asan; the Release build is untouched),
 # then runs the rostest against that devel space. Any invalid memory access aborts the test.
-# Called by run_tests.sh; about 6 minutes on 2 cores the first time.
+# Called by run_tests.sh (results under $ROS_TEST_RESULTS_DIR when set); about 6 minutes on 2
+# cores the first time.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 REPO_ROOT="$(cd "$here/.." && pwd)"
@@ -11,8 +12,10 @@ export PATH="/usr/bin:/bin:$PATH"
 export ROS_HOME="${ROS_HOME:-$REPO_ROOT/.ros_home}"
 export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
 mkdir -p "$ROS_HOME"
+# Only Debian's ROS and the asan devel space: nothing of the Release devel space may be found.
+unset CMAKE_PREFIX_PATH ROS_PACKAGE_PATH LD_LIBRARY_PATH PYTHONPATH PKG_CONFIG_PATH ROSLISP_PACKAGE_DIRECTORIES
 set +u
-for f in /etc/catkin/profile.d/*.sh; do [ -f "$f" ] && . "$f"; done  # not the Release devel space
+for f in /etc/catkin/profile.d/*.sh; do [ -f "$f" ] && . "$f"; done
 set -u
 cd "$REPO_ROOT/catkin_ws"
 mkdir -p devel_asan/lib/python3/dist-packages

@@ -2,8 +2,10 @@
 # One robot's nodes on this host (its nodelet manager with depth segmentation, fusion,
 # prediction and the MAP-NBV planner), in a process group of their own, talking to the team's
 # ROS master over the network as a separate machine does. Usage:
-#   ROS_MASTER_URI=http://10.0.0.1:11311 ROS_IP=10.0.0.11 robot_host.sh ID [robot.launch args...]
-# e.g. robot_host.sh 1 object_size:=20 motion_mode:=fly
+#   ROS_MASTER_URI=http://10.0.0.1:11311 ROS_IP=10.0.0.11 robot_host.sh [--real] ID [launch args...]
+# e.g. robot_host.sh 1 object_size:=20 state_dir:=/var/lib/mapnbv
+# --real: a real robot (real_robot.launch: the robot interface between MAP-NBV, the flight stack
+# and the depth camera; see the README's topic API), else a simulated one (robot.launch).
 # ROS_IP must be this host's address that the master and the other robots reach (ROS_HOSTNAME
 # instead if names resolve everywhere). The base station (simulation: simulator and relay, plus
 # the mission monitor) runs elsewhere with robots:=false:
@@ -11,7 +13,9 @@
 # Stop the robot with SIGINT or SIGTERM to this script's process group.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-id="${1:?usage: robot_host.sh ID [robot.launch args...] (ROS_MASTER_URI and ROS_IP set)}"
+launch=robot.launch
+if [ "${1:-}" = "--real" ]; then launch=real_robot.launch; shift; fi
+id="${1:?usage: robot_host.sh [--real] ID [launch args...] (ROS_MASTER_URI and ROS_IP set)}"
 shift
 case "$id" in (*[!0-9]*|'') echo "robot_host.sh: ID must be a robot id (0, 1, ...), got '$id'" >&2; exit 2;; esac
 if [ -z "${ROS_MASTER_URI:-}" ]; then
@@ -22,4 +26,4 @@ if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
 fi
 . "$here/env.sh"
 # roslaunch --wait: the base station may come up later; it sets /use_sim_time in simulation.
-exec roslaunch --wait mapnbv_ros robot.launch id:="$id" "$@"
+exec roslaunch --wait mapnbv_ros "$launch" id:="$id" "$@"

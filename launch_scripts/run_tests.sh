@@ -17,6 +17,14 @@ catkin_make tests -j"$jobs" -DPYTHON_EXECUTABLE=/usr/bin/python3 > "$log" 2>&1 |
 # run_tests exits 0 even when tests fail: the JUnit results are the gate (summarize_tests.py).
 catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 >> "$log" 2>&1 || {
   tail -50 "$log"; echo "run_tests: running the tests failed"; exit 1; }
+# The fuzz test again, under AddressSanitizer (its own build; results under test_results/asan).
+asan_status=0
+ROS_TEST_RESULTS_DIR="$PWD/build/test_results/asan" bash "$here/asan_fuzz.sh" >> "$log" 2>&1 || asan_status=$?
 grep -E "^\[ *(RUN|  OK|  FAILED|  PASSED) |^\[ROSTEST\]|^SUMMARY|^ \* RESULT|^ \* TESTS|^ \* ERRORS|^ \* FAILURES" \
   "$log" | grep -vE "^\[ RUN" | tail -200 || true
+if [ "$asan_status" -ne 0 ] && ! ls build/test_results/asan/*/*.xml > /dev/null 2>&1; then
+  echo "run_tests: the AddressSanitizer fuzz run produced no results (build failed?): see $log"
+  python3 "$here/summarize_tests.py" build/test_results || true
+  exit 1
+fi
 python3 "$here/summarize_tests.py" build/test_results

@@ -115,7 +115,11 @@ class FusionNodelet : public nodelet::Nodelet {
         NODELET_ERROR_THROTTLE(10.0, "fusion: %s; the observation is fused but not kept for a restart", e.what());
       }
     }
-    if (own) share_pub_.publish(msg);
+    if (own) {
+      // The first send counts as one: a digest that crossed it in flight does not repeat it.
+      last_resent_[msg->sequence] = ros::WallTime::now();
+      share_pub_.publish(msg);
+    }
     publishNewState(msg->header.stamp);
   }
 

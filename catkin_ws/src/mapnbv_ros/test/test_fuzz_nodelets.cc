@@ -23,7 +23,9 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <map>
 #include <limits>
 #include <random>
 
@@ -251,9 +253,12 @@ TEST(FuzzParsers, HostileMessagesAreParsedOrRejectedWithInputError) {
 
 namespace {
 
+std::map<std::string, int> g_fed;  // messages published per topic
+
 // Publishes n messages made by make(i), a few at a time so that the nodelets' queues see them.
 template <typename M>
 void feed(ros::NodeHandle& nh, const std::string& topic, int n, const std::function<M(int)>& make) {
+  g_fed[topic] += n;
   ros::Publisher pub = nh.advertise<M>(topic, 100);
   for (int i = 0; i < n; ++i) {
     pub.publish(boost::make_shared<M>(make(i)));
@@ -345,6 +350,7 @@ TEST(FuzzNodelets, EveryNodeletSurvivesTenThousandHostileMessagesAndStillWorks) 
       ip.publish(c);
       if (i % 10 == 9) ros::WallDuration(0.002).sleep();
     }
+    for (const char* t : {"camera/depth/image_raw", "camera/label/image_raw", "camera/depth/camera_info", "/tf"}) g_fed[t] += n / 4;
   }
   // Fusion: own and neighbour observations, digests.
   const mapnbv_msgs::Observation good = observation(0, 0);
@@ -375,7 +381,7 @@ TEST(FuzzNodelets, EveryNodeletSurvivesTenThousandHostileMessagesAndStillWorks) 
   // Prediction and planner: clouds, OctoMaps, states, claims, beacons, fusion statuses.
   const sensor_msgs::PointCloud2 cloud = good.object_cloud;
   const std::string octo = octomapBinary();
-  feed<sensor_msgs::PointCloud2>(nh, "fused_cloud", n / 4, [&](int) { return mut.cloud(cloud); });
+  feed<sensor_msgs::PointCloud2>(nh, "fused_cloud", n, [&](int) { return mut.cloud(cloud); });  // prediction: all 10,000
   feed<sensor_msgs::PointCloud2>(nh, "predicted_cloud", n / 8, [&](int) { return mut.cloud(cloud); });
   feed<mapnbv_msgs::OctomapBinary>(nh, "octomap", n / 8, [&](int) {
     mapnbv_msgs::OctomapBinary m;
@@ -477,6 +483,7 @@ TEST(FuzzNodelets, EveryNodeletSurvivesTenThousandHostileMessagesAndStillWorks) 
     auto p = predicted1.get();
     return p && p->header.stamp == c.header.stamp && p->width == c.width;
   })) << "the prediction nodelet with a wrong-shaped model does not pass the observation on";
+  for (const auto& kv : g_fed) std::printf("fuzz: %6d messages on %s\n", kv.second, kv.first.c_str());
   loader.clear();
 }
 
