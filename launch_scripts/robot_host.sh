@@ -26,4 +26,6 @@ if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
 fi
 . "$here/env.sh"
 # roslaunch --wait: the base station may come up later; it sets /use_sim_time in simulation.
-exec roslaunch --wait mapnbv_ros "$launch" id:="$id" "$@"
+# Line-buffered output (stdbuf reaches the nodes through the environment): the robot's log is
+# live and complete even when a crash or SIGKILL ends it.
+exec stdbuf -oL -eL roslaunch --wait mapnbv_ros "$launch" id:="$id" "$@"

@@ -16,7 +16,7 @@ import tempfile
 import time
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.dirname(os.path.realpath(__file__))  # tests/ is linked into catkin_ws/src
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 from mapnbv_test_utils import TestNetwork, free_port, stop, wait_for_param  # noqa: E402

@@ -17,7 +17,7 @@ import time
 import unittest
 import xmlrpc.client
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.dirname(os.path.realpath(__file__))  # tests/ is linked into catkin_ws/src
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 from mapnbv_test_utils import TestNetwork, free_port, stop, wait_for_param  # noqa: E402
@@ -86,7 +86,10 @@ class SeparateHosts(unittest.TestCase):
                 stop(p)
             stop(base)
             net.close()
-            shutil.rmtree(out, ignore_errors=True)
+            if os.environ.get("MAPNBV_KEEP_TEST_OUTPUT"):
+                print("test output kept in %s" % out)
+            else:
+                shutil.rmtree(out, ignore_errors=True)
 
 
 if __name__ == "__main__":
