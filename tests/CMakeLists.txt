@@ -18,6 +18,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(scenario mission_two_robots mission_out_of_range mission_pitched_views comm_faults real_camera_interface prediction_lowers_cd)
     add_rostest(${scenario}/${scenario}.test)
   endforeach()
+  add_rostest(real_camera_interface/real_camera_mask.test)
   # Command-line scenarios (their own master, no roslaunch): Python unittest via rosunit.
   foreach(scenario bad_inputs same_seed_twice ros_batch_agreement batch_evaluator rviz_config separate_hosts robot_restart)
     catkin_run_tests_target(pyunit ${scenario} pyunit-${scenario}.xml

@@ -4,7 +4,9 @@ paths it gets on /fake_flight/path at 6 m/s and publishes nav_msgs/Odometry, and
 that streams 16UC1 millimetre images of a 4 x 4 x 3 m box (ray casting here) with camera_info
 at 15 Hz, its optical frame static on robot_0/base_link. Checks what a flight stack and a
 camera driver see of MAP-NBV: goals arrive, arrivals are captured, observations lie on the box,
-the mission ends; NaN odometry and goals in another frame are ignored."""
+the mission ends; NaN odometry and goals in another frame are ignored. With /fake_camera_mask the
+camera also streams a mono8 object mask (the box above 1 m), which the interface forwards with
+each depth frame: the observations then hold only masked points."""
 import math
 import sys
 import threading
@@ -24,6 +26,7 @@ BOX_MIN = np.array([-2.0, -2.0, 0.0])
 BOX_MAX = np.array([2.0, 2.0, 3.0])
 W, H, F = 96, 72, 48.0  # 90 degrees horizontal field of view
 SPEED = 6.0
+MASK_ABOVE = 1.0  # the mask marks only the box above this height (so its use shows)
 
 
 def yaw_of(q):
@@ -44,7 +47,9 @@ def render(position, yaw):
     tmin = np.nanmax(np.minimum(t1, t2), axis=-1)
     tmax = np.nanmin(np.maximum(t1, t2), axis=-1)
     hit = (tmax >= tmin) & (tmin > 0.2)
-    return np.where(hit, tmin, 0.0)  # t along a ray with z_cam = 1 is the z-depth
+    depth = np.where(hit, tmin, 0.0)  # t along a ray with z_cam = 1 is the z-depth
+    world_z = position[2] + depth * dirs[..., 2]
+    return depth, world_z
 
 
 def on_box_surface(points, tol):
@@ -62,6 +67,8 @@ class FakeRobot:
         self.odom = rospy.Publisher("/fake_flight/odometry", Odometry, queue_size=10)
         self.depth = rospy.Publisher("/fake_camera/depth/image_rect_raw", Image, queue_size=2)
         self.info = rospy.Publisher("/fake_camera/depth/camera_info", CameraInfo, queue_size=2)
+        self.with_mask = rospy.get_param("/fake_camera_mask", False)  # a mono8 object mask too
+        self.mask = rospy.Publisher("/fake_camera/mask", Image, queue_size=2)
         self.paths = []
         rospy.Subscriber("/fake_flight/path", Path, self.on_path, queue_size=5)
         static = tf2_ros.StaticTransformBroadcaster()
@@ -108,7 +115,7 @@ class FakeRobot:
         return pos, yaw, o.header.stamp
 
     def capture(self, pos, yaw, stamp):
-        z = render(pos, yaw)
+        z, world_z = render(pos, yaw)
         mm = np.round(z * 1000.0).astype("<u2")
         img = Image(height=H, width=W, encoding="16UC1", is_bigendian=0, step=W * 2, data=mm.tobytes())
         img.header.stamp = stamp
@@ -118,6 +125,11 @@ class FakeRobot:
                           P=[F, 0, W / 2, 0, 0, F, H / 2, 0, 0, 0, 1, 0])
         info.header = img.header
         self.info.publish(info)
+        if self.with_mask:
+            mask = Image(height=H, width=W, encoding="mono8", is_bigendian=0, step=W,
+                         data=np.where((z > 0) & (world_z > MASK_ABOVE), 255, 0).astype(np.uint8).tobytes())
+            mask.header = img.header
+            self.mask.publish(mask)
         self.depth.publish(img)
 
 
@@ -186,11 +198,18 @@ class RealCameraCheck(unittest.TestCase):
             self.assertGreater(states[-1].distance_flown, 1.0)
             self.assertGreaterEqual(len(observations), 1 + len(chosen))
             print("object points per observation: %s" % [len(p) for p in observations])
+            self.assertGreater(len(observations[0]), 50, "object points per observation: %s" % [len(p) for p in observations])
             for pts in observations:
+                if robot.with_mask and len(pts) == 0:
+                    continue  # a view that sees only the box below the mask
                 self.assertGreater(len(pts), 50, "object points per observation: %s" % [len(p) for p in observations])
                 on = on_box_surface(pts, 0.15)
                 self.assertGreater(on.mean(), 0.95, "observation points are not on the box (%.0f%%): mm -> m or tf wrong"
                                    % (100 * on.mean()))
+                if robot.with_mask:
+                    self.assertGreater((pts[:, 2] > MASK_ABOVE - 0.15).mean(), 0.99, "points outside the mask were kept")
+                else:
+                    self.assertTrue(any((p[:, 2] < MASK_ABOVE - 0.3).any() for p in observations))
         print("%d rounds chosen, %d captures, %d observations, %.1f m flown" % (
             len(chosen), captures, len(observations), states[-1].distance_flown))
 
