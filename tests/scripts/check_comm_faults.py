@@ -5,6 +5,7 @@ plan without it, and after the silence it is back in their subgraphs; no deliver
 is lost (each robot's fusion holds every observation its inbox got); the relay really lost
 messages, and the fusion digests repaired them: at the end every robot holds every capture of
 every other robot."""
+import os
 import re
 import sys
 import threading
@@ -14,6 +15,9 @@ import unittest
 import rospy
 from mapnbv_msgs.msg import Beacon, FusionStatus, Observation, PlannerStatus, RobotState
 from std_msgs.msg import String
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # the checkers run through catkin's relay
+from mapnbv_test_utils import wait_until_all_stopped  # noqa: E402
 
 
 class CommFaultsCheck(unittest.TestCase):
@@ -72,12 +76,7 @@ class CommFaultsCheck(unittest.TestCase):
         subs.append(rospy.Subscriber("/relay/faults", String, on_faults, queue_size=5))
         subs += [rospy.Subscriber("/robot_%d/inbox/beacons" % i, Beacon, lambda m, i=i: on_beacon(i, m), queue_size=50)
                  for i in range(n) if i != silent]
-        deadline = time.time() + 240
-        while time.time() < deadline:
-            with lock:
-                if all(s and s[-1][1].status == "stopped" for s in statuses.values()):
-                    break
-            time.sleep(0.2)
+        wait_until_all_stopped(statuses, lock, 240, status_of=lambda e: e[1])
 
         def complete():
             for i in range(n):

@@ -4,6 +4,7 @@ expect_coordination, the higher-ID robot uses the lower-ID robot's claims and th
 choose the same view in a round; without it, round 0 is planned alone (subgraph of one, no
 claims used)."""
 import math
+import os
 import sys
 import threading
 import time
@@ -11,6 +12,9 @@ import unittest
 
 import rospy
 from mapnbv_msgs.msg import Claim, PlannerStatus
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # the checkers run through catkin's relay
+from mapnbv_test_utils import wait_until_all_stopped  # noqa: E402
 
 
 class MissionCheck(unittest.TestCase):
@@ -32,12 +36,7 @@ class MissionCheck(unittest.TestCase):
 
         subs = [rospy.Subscriber("/robot_%d/planner_status" % i, PlannerStatus, on_status, queue_size=50) for i in range(n)]
         subs += [rospy.Subscriber("/robot_%d/outbox/claims" % i, Claim, on_claim, queue_size=50) for i in range(n)]
-        deadline = time.time() + 200
-        while time.time() < deadline:
-            with lock:
-                if all(s and s[-1].status == "stopped" for s in statuses.values()):
-                    break
-            time.sleep(0.2)
+        wait_until_all_stopped(statuses, lock, 200)
         with lock:
             summary = {i: [(s.round, s.status, list(s.subgraph), list(s.claims_used), s.gain) for s in st]
                        for i, st in statuses.items()}

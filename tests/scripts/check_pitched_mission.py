@@ -5,6 +5,7 @@ come back as observations; and every observation's object points lie on the grou
 the pitched images were transformed with the gimbal's pose (an unpitched camera pose would put
 them metres off)."""
 import math
+import os
 import sys
 import threading
 import time
@@ -16,6 +17,9 @@ from mapnbv_msgs.msg import Observation, PlannerStatus
 from nav_msgs.msg import Path
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # the checkers run through catkin's relay
+from mapnbv_test_utils import wait_until_all_stopped  # noqa: E402
 
 
 def pitch_of(q):
@@ -62,12 +66,7 @@ class PitchedMissionCheck(unittest.TestCase):
         subs += [rospy.Subscriber("/robot_%d/goal_path" % i, Path, lambda m, i=i: on_goal(i, m), queue_size=10) for i in range(n)]
         subs += [rospy.Subscriber("/robot_%d/observation" % i, Observation, on_observation, queue_size=50) for i in range(n)]
         subs.append(rospy.Subscriber("/simulator/ground_truth", PointCloud2, on_gt, queue_size=1))
-        deadline = time.time() + 200
-        while time.time() < deadline:
-            with lock:
-                if all(s and s[-1].status == "stopped" for s in statuses.values()):
-                    break
-            time.sleep(0.2)
+        wait_until_all_stopped(statuses, lock, 200)
         time.sleep(1.0)  # the last observations in flight
         with lock:
             summary = {i: [(s.round, s.status, s.gain) for s in st] for i, st in statuses.items()}

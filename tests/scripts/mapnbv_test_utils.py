@@ -1,4 +1,5 @@
-"""Helpers shared by the command-line test scenarios (each starts its own ROS master)."""
+"""Helpers shared by the test scenarios: the command-line ones (each starts its own ROS master)
+and the rostest checkers (scripts/check_*.py, which put this folder on sys.path)."""
 import csv
 import os
 import signal
@@ -115,3 +116,16 @@ def wait_for_param(master, name, timeout):
             pass
         time.sleep(0.3)
     return False
+
+
+def wait_until_all_stopped(statuses, lock, timeout, status_of=lambda entry: entry):
+    """Waits until every robot's newest planner status (statuses: robot -> list of entries,
+    status_of(entry) -> PlannerStatus) is "stopped", or timeout seconds; True if they all are."""
+    deadline = time.time() + timeout
+    while True:
+        with lock:
+            if all(s and status_of(s[-1]).status == "stopped" for s in statuses.values()):
+                return True
+        if time.time() >= deadline:
+            return False
+        time.sleep(0.2)

@@ -48,14 +48,11 @@ class FrontierStrategy : public TeamStrategy {
       p.status = ranked.empty() ? NbvDecision::Status::kNoGain : NbvDecision::Status::kNoFeasibleCandidate;
       for (size_t k = 0; k < views.size(); ++k) p.candidates.push_back({views[k], scores[k].unknown_seen, -1});
       strategies::Reachability reach(config_.planner, map, region);
-      for (int k : ranked) {
-        const auto path = reach.plan(r.pose.translation(), views[k].position);
-        p.candidates[k].feasible = path ? 1 : 0;
-        if (!path) continue;
-        strategies::setChosen(&p, views[k], k, *path);
+      const int k = strategies::chooseFirstReachable(&p, ranked, reach, r.pose.translation(),
+                                                     [](const CandidateView&) { return false; });  // ranked: d_min applied
+      if (k >= 0) {
         p.gain = scores[k].unknown_seen;
         taken.push_back(views[k].position);
-        break;
       }
       p.planning_ms = strategies::msSince(t0);
       out.decision_ms += p.planning_ms;

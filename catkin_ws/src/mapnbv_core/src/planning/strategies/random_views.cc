@@ -34,18 +34,10 @@ class RandomViewStrategy : public TeamStrategy {
       p.status = NbvDecision::Status::kNoFeasibleCandidate;
       for (const auto& v : views) p.candidates.push_back({v, 0, -1});
       strategies::Reachability reach(config_.planner, r.fusion->occupancy(), strategies::boundingBox(observed));
-      for (int k : order) {
-        const bool is_taken = std::any_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) {
-          return (t - views[k].position).norm() < 1e-6;
-        });
-        if (is_taken) continue;
-        const auto path = reach.plan(r.pose.translation(), views[k].position);
-        p.candidates[k].feasible = path ? 1 : 0;
-        if (!path) continue;
-        strategies::setChosen(&p, views[k], k, *path);
-        taken.push_back(views[k].position);
-        break;
-      }
+      const int k = strategies::chooseFirstReachable(&p, order, reach, r.pose.translation(), [&](const CandidateView& v) {
+        return std::any_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) { return (t - v.position).norm() < 1e-6; });
+      });
+      if (k >= 0) taken.push_back(views[k].position);
       p.planning_ms = strategies::msSince(t0);
       out.decision_ms += p.planning_ms;
       out.plans.push_back(std::move(p));

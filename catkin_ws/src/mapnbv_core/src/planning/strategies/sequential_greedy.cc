@@ -92,6 +92,7 @@ class OracleStrategy : public SequentialGreedyStrategy {
       throw InputError("oracle strategy", "needs the simulator's ground truth (evaluation only)");
     return *in.ground_truth;
   }
+  bool predictOncePerGroup() const override { return true; }  // the same for every robot: one copy
 };
 
 }  // namespace

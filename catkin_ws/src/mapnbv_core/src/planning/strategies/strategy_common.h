@@ -31,5 +31,23 @@ class Reachability {
 // Fills a plan for a reachable chosen view.
 void setChosen(RobotPlan* plan, const CandidateView& view, int index, const PlannedPath& path);
 
+// Plans to plan->candidates in the order of `preference` (indices), skipping those `skip`
+// rejects, marks each tried one feasible or not, and takes the first reachable one
+// (setChosen). Returns its index, or -1 when none is reachable (the plan is left as it was).
+template <typename Skip>
+int chooseFirstReachable(RobotPlan* plan, const std::vector<int>& preference, const Reachability& reach,
+                         const Eigen::Vector3d& start, Skip skip) {
+  for (int k : preference) {
+    const CandidateView& view = plan->candidates[k].view;
+    if (skip(view)) continue;
+    const auto path = reach.plan(start, view.position);
+    plan->candidates[k].feasible = path ? 1 : 0;
+    if (!path) continue;
+    setChosen(plan, view, k, *path);
+    return k;
+  }
+  return -1;
+}
+
 }  // namespace strategies
 }  // namespace mapnbv
