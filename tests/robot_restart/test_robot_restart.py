@@ -9,17 +9,14 @@ must end with a report. Needs root (ip netns)."""
 import csv
 import os
 import re
-import shutil
-import subprocess
 import sys
 import tempfile
 import time
 import unittest
 
 HERE = os.path.dirname(os.path.realpath(__file__))  # tests/ is linked into catkin_ws/src
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import TestNetwork, free_port, stop, wait_for_param  # noqa: E402
+from mapnbv_test_utils import TestNetwork, free_port, remove_test_output, stop  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 
 
@@ -40,23 +37,10 @@ class RobotRestart(unittest.TestCase):
         state = os.path.join(out, "state")
         procs = {}
         try:
-            port = free_port()
-            master = "http://%s:%d" % (net.base_ip, port)
-
-            def start(name, cmd, addr):
-                log = open(os.path.join(out, name + ".log"), "a")
-                env = dict(os.environ, ROS_MASTER_URI=master, ROS_IP=addr)
-                procs[name] = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-
-            start("base", ["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "robots:=false", "num_robots:=2",
-                           "scene:=" + SCENE, "seed:=3", "results_dir:=" + os.path.join(out, "results")], net.base_ip)
-            self.assertTrue(wait_for_param(master, "/use_sim_time", 60), "the base station did not come up")
+            procs["base"], master = net.start_base_station(free_port(), out, SCENE, 2)
 
             def start_robot(i):
-                ns, addr = net.robots[i]
-                start("robot_%d" % i, ["ip", "netns", "exec", ns, "env", "ROS_MASTER_URI=" + master, "ROS_IP=" + addr,
-                                       "bash", os.path.join(REPO, "launch_scripts", "robot_host.sh"), str(i),
-                                       "state_dir:=" + state], addr)
+                procs["robot_%d" % i] = net.start_robot(i, master, out, "state_dir:=" + state)
 
             start_robot(0)
             start_robot(1)
@@ -97,7 +81,7 @@ class RobotRestart(unittest.TestCase):
                 stop(p)
             with open(os.path.join(out, "robot_1.log")) as f:
                 log1 = f.read()
-            logs = "".join(open(os.path.join(out, n + ".log")).read()[-2500:] for n in ("base", "robot_0", "robot_1"))
+            logs = "".join(open(os.path.join(out, n + ".log")).read()[-2500:] for n in ("base_station", "robot_0", "robot_1"))
             self.assertTrue(os.path.exists(summary), "the mission did not end after the restart:\n" + logs)
             m = re.search(r"planner 1: resumed from .* at round (\d+)", log1)
             self.assertTrue(m, "robot 1's planner did not resume from its state:\n" + log1[-3000:])
@@ -117,10 +101,7 @@ class RobotRestart(unittest.TestCase):
             for p in procs.values():
                 stop(p)
             net.close()
-            if os.environ.get("MAPNBV_KEEP_TEST_OUTPUT"):
-                print("test output kept in %s" % out)
-            else:
-                shutil.rmtree(out, ignore_errors=True)
+            remove_test_output(out)
 
 
 if __name__ == "__main__":

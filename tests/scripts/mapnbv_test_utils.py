@@ -2,6 +2,7 @@
 and the rostest checkers (scripts/check_*.py, which put this folder on sys.path)."""
 import csv
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -35,6 +36,9 @@ def run_ros_mission(out_dir, scene, seed, num_robots=2, motion_mode="fly", timeo
         raise AssertionError("mission did not finish:\n" + (p.stdout + p.stderr)[-3000:])
     with open(os.path.join(out_dir, "metrics.csv")) as f:
         return list(csv.DictReader(f))
+
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 
 
 def ip(*args):
@@ -83,6 +87,33 @@ class TestNetwork:
                 pass
         return pids
 
+    def start_base_station(self, port, out_dir, scene, num_robots, seed=3):
+        """The ROS master, simulator, relay and mission monitor on the bridge's address
+        (main_job.launch robots:=false; results in out_dir/results, output in
+        out_dir/base_station.log), in a process group of its own. Returns (process, master URI)
+        once the launch file's parameters are up; AssertionError if they do not come."""
+        master = "http://%s:%d" % (self.base_ip, port)
+        log = open(os.path.join(out_dir, "base_station.log"), "a")
+        p = subprocess.Popen(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "robots:=false",
+                              "num_robots:=%d" % num_robots, "scene:=" + scene, "seed:=%d" % seed,
+                              "results_dir:=" + os.path.join(out_dir, "results")],
+                             env=dict(os.environ, ROS_MASTER_URI=master, ROS_IP=self.base_ip),
+                             stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        if not wait_for_param(master, "/use_sim_time", 60):
+            stop(p)
+            raise AssertionError("the base station did not come up on %s" % master)
+        return p, master
+
+    def start_robot(self, robot, master, out_dir, *launch_args):
+        """Robot `robot`'s nodes in its namespace, started by launch_scripts/robot_host.sh as on a
+        robot's own computer (output appended to out_dir/robot_<i>.log)."""
+        ns, addr = self.robots[robot]
+        log = open(os.path.join(out_dir, "robot_%d.log" % robot), "a")
+        return subprocess.Popen(["ip", "netns", "exec", ns, "env", "ROS_MASTER_URI=" + master, "ROS_IP=" + addr,
+                                 "bash", os.path.join(REPO, "launch_scripts", "robot_host.sh"), str(robot)]
+                                + list(launch_args),
+                                stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+
     def close(self):
         for ns, _ in self.robots:
             subprocess.run(["ip", "netns", "del", ns], capture_output=True)
@@ -102,6 +133,14 @@ def stop(p, timeout=15):
             return
         except subprocess.TimeoutExpired:
             continue
+
+
+def remove_test_output(out_dir):
+    """Removes a test's output folder, unless MAPNBV_KEEP_TEST_OUTPUT is set (then says where)."""
+    if os.environ.get("MAPNBV_KEEP_TEST_OUTPUT"):
+        print("test output kept in %s" % out_dir)
+    else:
+        shutil.rmtree(out_dir, ignore_errors=True)
 
 
 def wait_for_param(master, name, timeout):

@@ -9,7 +9,6 @@ netns); without it the test fails and says so."""
 import csv
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -18,9 +17,8 @@ import unittest
 import xmlrpc.client
 
 HERE = os.path.dirname(os.path.realpath(__file__))  # tests/ is linked into catkin_ws/src
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import TestNetwork, free_port, stop, wait_for_param  # noqa: E402
+from mapnbv_test_utils import TestNetwork, free_port, remove_test_output, stop  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 NUM_ROBOTS = 2
 
@@ -31,22 +29,10 @@ class SeparateHosts(unittest.TestCase):
         out = tempfile.mkdtemp(prefix="mapnbv_hosts_")
         base, robots = None, []
         try:
-            port = free_port()
-            master = "http://%s:%d" % (net.base_ip, port)
-            env = dict(os.environ, ROS_MASTER_URI=master, ROS_IP=net.base_ip)
-            base_log = open(os.path.join(out, "base_station.log"), "w")
-            base = subprocess.Popen(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "robots:=false",
-                                     "num_robots:=%d" % NUM_ROBOTS, "scene:=" + SCENE, "seed:=3",
-                                     "results_dir:=" + os.path.join(out, "results")],
-                                    env=env, stdout=base_log, stderr=subprocess.STDOUT, start_new_session=True)
+            base, master = net.start_base_station(free_port(), out, SCENE, NUM_ROBOTS)
             api = xmlrpc.client.ServerProxy(master)
-            self.assertTrue(wait_for_param(master, "/use_sim_time", 60), "the base station did not come up on %s" % master)
-            for i, (ns, addr) in enumerate(net.robots):
-                log = open(os.path.join(out, "robot_%d.log" % i), "w")
-                robots.append(subprocess.Popen(
-                    ["ip", "netns", "exec", ns, "env", "ROS_MASTER_URI=" + master, "ROS_IP=" + addr,
-                     "bash", os.path.join(REPO, "launch_scripts", "robot_host.sh"), str(i)],
-                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
+            for i in range(NUM_ROBOTS):
+                robots.append(net.start_robot(i, master, out))
             summary = os.path.join(out, "results", "summary.md")
             registered = {}
             in_namespace = {}
@@ -86,10 +72,7 @@ class SeparateHosts(unittest.TestCase):
                 stop(p)
             stop(base)
             net.close()
-            if os.environ.get("MAPNBV_KEEP_TEST_OUTPUT"):
-                print("test output kept in %s" % out)
-            else:
-                shutil.rmtree(out, ignore_errors=True)
+            remove_test_output(out)
 
 
 if __name__ == "__main__":

@@ -280,17 +280,31 @@ void OffscreenRenderer::setDepthTest(bool enabled) {
   else glDisable(GL_DEPTH_TEST);
 }
 
+namespace {
+// Points from a client-side vertex array (`type` GL_FLOAT or GL_DOUBLE, xyz at `stride`), in the
+// current colour or, with `colours`, one RGB float triple per point. The context is current.
+void drawPointArray(GLenum type, GLsizei stride, const void* vertices, std::size_t n, const Rgb* colours,
+                    float size_px, bool write_depth) {
+  glPointSize(std::max(1.f, size_px));
+  glDepthMask(write_depth ? GL_TRUE : GL_FALSE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, type, stride, vertices);
+  if (colours) {
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, sizeof(Rgb), colours);
+  }
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+  if (colours) glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDepthMask(GL_TRUE);
+}
+}  // namespace
+
 void OffscreenRenderer::drawPoints(const PointCloud& points, const Rgb& colour, float size_px, bool write_depth) {
   if (points.empty()) return;
   makeCurrent();
-  glPointSize(std::max(1.f, size_px));
-  glDepthMask(write_depth ? GL_TRUE : GL_FALSE);
   glColor3f(colour.r, colour.g, colour.b);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(Point), points.data());
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size()));
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDepthMask(GL_TRUE);
+  drawPointArray(GL_FLOAT, sizeof(Point), points.data(), points.size(), nullptr, size_px, write_depth);
 }
 
 void OffscreenRenderer::drawPoints(const PointCloud& points, const std::vector<Rgb>& colours, float size_px,
@@ -300,30 +314,15 @@ void OffscreenRenderer::drawPoints(const PointCloud& points, const std::vector<R
                                 std::to_string(colours.size()) + " colours");
   if (points.empty()) return;
   makeCurrent();
-  glPointSize(std::max(1.f, size_px));
-  glDepthMask(write_depth ? GL_TRUE : GL_FALSE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(Point), points.data());
-  glColorPointer(3, GL_FLOAT, sizeof(Rgb), colours.data());
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDepthMask(GL_TRUE);
+  drawPointArray(GL_FLOAT, sizeof(Point), points.data(), points.size(), colours.data(), size_px, write_depth);
 }
 
 void OffscreenRenderer::drawPoints(const std::vector<Eigen::Vector3d>& points, const Rgb& colour, float size_px,
                                    bool write_depth) {
   if (points.empty()) return;
   makeCurrent();
-  glPointSize(std::max(1.f, size_px));
-  glDepthMask(write_depth ? GL_TRUE : GL_FALSE);
   glColor3f(colour.r, colour.g, colour.b);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_DOUBLE, sizeof(Eigen::Vector3d), points.data());
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size()));
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDepthMask(GL_TRUE);
+  drawPointArray(GL_DOUBLE, sizeof(Eigen::Vector3d), points.data(), points.size(), nullptr, size_px, write_depth);
 }
 
 void OffscreenRenderer::drawLineStrip(const std::vector<Eigen::Vector3d>& points, const Rgb& colour, float width_px,
