@@ -173,24 +173,22 @@ sensor_msgs::Image toImage(const mapnbv::LabelImage& labels, const std::string& 
 mapnbv::DepthImage depthFromImage(const sensor_msgs::Image& msg) {
   namespace enc = sensor_msgs::image_encodings;
   // The layout is checked before anything is allocated: width and height come from the sender.
-  if (msg.encoding == enc::TYPE_32FC1) checkLayout(msg, 4, "depth image");
-  else if (msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16) checkLayout(msg, 2, "depth image");
-  mapnbv::DepthImage out(msg.encoding == enc::TYPE_32FC1 || msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16
-                             ? msg.width : 0,
-                         msg.encoding == enc::TYPE_32FC1 || msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16
-                             ? msg.height : 0);
-  if (msg.encoding == enc::TYPE_32FC1) {
-    for (uint32_t v = 0; v < msg.height; ++v)
-      std::memcpy(&out.data[static_cast<size_t>(v) * msg.width], msg.data.data() + static_cast<size_t>(v) * msg.step, msg.width * 4);
-  } else if (msg.encoding == enc::TYPE_16UC1 || msg.encoding == enc::MONO16) {
-    for (uint32_t v = 0; v < msg.height; ++v)
-      for (uint32_t u = 0; u < msg.width; ++u) {
-        uint16_t mm;
-        std::memcpy(&mm, msg.data.data() + static_cast<size_t>(v) * msg.step + u * 2, 2);
-        out.at(u, v) = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : mm * 1e-3f;
-      }
-  } else {
+  const bool metres = msg.encoding == enc::TYPE_32FC1;
+  if (!metres && msg.encoding != enc::TYPE_16UC1 && msg.encoding != enc::MONO16)
     throw InputError("depth image", "encoding '" + msg.encoding + "' is not supported (expected 32FC1 metres or 16UC1 millimetres)");
+  checkLayout(msg, metres ? 4 : 2, "depth image");
+  mapnbv::DepthImage out(msg.width, msg.height);
+  for (uint32_t v = 0; v < msg.height; ++v) {
+    const uint8_t* row = msg.data.data() + static_cast<size_t>(v) * msg.step;
+    if (metres) {
+      std::memcpy(&out.data[static_cast<size_t>(v) * msg.width], row, msg.width * 4);
+      continue;
+    }
+    for (uint32_t u = 0; u < msg.width; ++u) {
+      uint16_t mm;
+      std::memcpy(&mm, row + u * 2, 2);
+      out.at(u, v) = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : mm * 1e-3f;
+    }
   }
   return out;
 }

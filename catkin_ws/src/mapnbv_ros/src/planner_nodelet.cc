@@ -235,7 +235,6 @@ class PlannerNodelet : public nodelet::Nodelet {
       sendBeacon();
       return;
     }
-    std::size_t& points_before = points_before_;
     while (running_ && ros::ok()) {
       const std::uint32_t expected = round_ + 1;  // captures so far: the start plus one per round
       auto last_request = std::chrono::steady_clock::now();
@@ -273,8 +272,8 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_WARN("planner %d: round %u observations of some subgraph members did not arrive within %.1f s",
                      robot_id_, round_, neighbour_observation_timeout_);
       const std::size_t points_now = fusion_.points_seen;
-      const double novelty = stopping_.novelty(points_before, points_now);
-      if (round_ > 0 && stopping_.shouldStop(points_before, points_now, static_cast<int>(round_))) {
+      const double novelty = stopping_.novelty(points_before_, points_now);
+      if (round_ > 0 && stopping_.shouldStop(points_before_, points_now, static_cast<int>(round_))) {
         stopped_ = true;
         saveState();
         saveFinalModel();
@@ -282,7 +281,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_INFO("planner %d: stopped at round %u (novelty %.3f, %zu points)", robot_id_, round_, novelty, points_now);
         break;
       }
-      points_before = points_now;
+      points_before_ = points_now;
       // The fused cloud of exactly this fusion state, and its prediction (fusion stamps each
       // state uniquely; the prediction carries the stamp of the cloud it came from).
       const ros::Time fused_stamp = fusion_.header.stamp;

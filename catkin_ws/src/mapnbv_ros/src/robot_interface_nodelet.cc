@@ -145,7 +145,6 @@ class RobotInterfaceNodelet : public nodelet::Nodelet {
       T = fromPose(pose, what);
     } catch (const mapnbv::InputError& e) {
       NODELET_ERROR_THROTTLE(5.0, "robot interface: %s; ignored (keeping the last good pose)", e.what());
-      ++rejected_;
       return false;
     }
     if (have_pose_ && stamp < pose_stamp_) {
@@ -281,7 +280,7 @@ class RobotInterfaceNodelet : public nodelet::Nodelet {
   bool have_pose_ = false, moving_ = false, capture_pending_ = false;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   double distance_ = 0.0;
-  std::uint64_t captures_ = 0, rejected_ = 0;
+  std::uint64_t captures_ = 0;
   sensor_msgs::CameraInfo::ConstPtr info_;
   sensor_msgs::Image::ConstPtr mask_;
 };

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "mapnbv/common/errors.h"
@@ -32,33 +33,26 @@ RobotStateStore::Loaded RobotStateStore::loadObservations() const {
   Loaded out;
   std::ifstream in(dir_ + "/observations.bin", std::ios::binary);
   if (!in) return out;
-  std::vector<std::uint8_t> buf;
-  while (true) {
-    const std::streampos start = in.tellg();
-    unsigned char len_bytes[4];
-    if (!in.read(reinterpret_cast<char*>(len_bytes), 4)) {
-      out.bytes_dropped += static_cast<std::size_t>(in.gcount());
+  const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t pos = 0;
+  while (pos < data.size()) {
+    const std::size_t left = data.size() - pos;
+    std::uint32_t len = 0;
+    for (int k = 0; k < 4 && k < static_cast<int>(left); ++k) len |= std::uint32_t(data[pos + k]) << (8 * k);
+    if (left < 4 || len > kMaxRecord || len > left - 4) {
+      out.bytes_dropped = left;  // an incomplete last record, or a corrupt length
       break;
     }
-    const std::uint32_t len = len_bytes[0] | (len_bytes[1] << 8) | (len_bytes[2] << 16) | (std::uint32_t(len_bytes[3]) << 24);
-    in.seekg(0, std::ios::end);
-    const std::streamoff left = in.tellg() - start - 4;
-    in.seekg(start + std::streamoff(4));
-    if (len > kMaxRecord || static_cast<std::streamoff>(len) > left) {
-      out.bytes_dropped += static_cast<std::size_t>(left + 4);
-      break;
-    }
-    buf.resize(len);
-    in.read(reinterpret_cast<char*>(buf.data()), len);
     auto msg = boost::make_shared<mapnbv_msgs::Observation>();
     try {
-      ros::serialization::IStream s(buf.data(), len);
+      ros::serialization::IStream s(const_cast<std::uint8_t*>(data.data() + pos + 4), len);
       ros::serialization::deserialize(s, *msg);
     } catch (const std::exception&) {  // ros::serialization::StreamOverrunException and kin
-      out.bytes_dropped += static_cast<std::size_t>(left + 4);
+      out.bytes_dropped = left;
       break;
     }
     out.observations.push_back(msg);
+    pos += 4 + len;
   }
   return out;
 }
