@@ -3,3 +3,4 @@ voxel_size_ratio: 0.01          # team cloud voxel = ratio * object size (as fus
 coverage_threshold_ratio: 0.02  # a ground-truth point is covered within ratio * object size
 mission_timeout: 900.0          # wall seconds before giving up and writing what was gathered
 title: "Main job: MAP-NBV mission"
+lost_timeout: 0.0               # wall s of silence (no beacon) before a robot counts as lost (0: the planners' neighbour_timeout)

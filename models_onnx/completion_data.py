@@ -33,16 +33,20 @@ def _find_col(fieldnames, candidates):
 
 
 class ShardDataset:
-    """All shards of one split, memory-mapped; samples addressed by a global index."""
+    """All shards of one split, memory-mapped; samples addressed by a global index. `data_dir`
+    may name several folders, comma-separated (e.g. procedural and FlightGear data made apart)."""
 
     def __init__(self, data_dir: str, split: str):
         self.data_dir, self.split = data_dir, split
         files = []
-        for p in glob.glob(os.path.join(data_dir, "%s_*_partial.npy" % split)):
-            m = _SHARD_RE.match(os.path.basename(p))
-            if m and m.group("split") == split:
-                files.append((int(m.group("num")), p))
-        files.sort()
+        for d in [x for x in data_dir.split(",") if x]:
+            found = []
+            for p in glob.glob(os.path.join(d, "%s_*_partial.npy" % split)):
+                m = _SHARD_RE.match(os.path.basename(p))
+                if m and m.group("split") == split:
+                    found.append((int(m.group("num")), p))
+            files += [p for _, p in sorted(found)]
+        files = list(enumerate(files))
         if not files:
             raise FileNotFoundError("no shards %s/%s_NNN_partial.npy" % (data_dir, split))
         self.partial, self.gt, self.meta = [], [], []

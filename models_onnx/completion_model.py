@@ -19,9 +19,13 @@ operators OpenCV 4.6 imports correctly (see ``ExportWrapper``): Conv 1x1 (+Batch
 BatchNormalization), ReLU, MaxPool over points, Gemm, Reshape, Transpose, Add, Mul and Resize
 (nearest) for every broadcast.  No Expand/Tile/Concat-with-constant/Gather/TopK/softmax/LayerNorm.
 
-Training uses ``CompletionNet.forward(points [B, N, 3]) -> (coarse [B, C, 3], fine [B, M, 3])``.
-Inference/export uses ``ExportWrapper(model)(x [1, 1, N, 3]) -> [1, 1, M, 3]``; both paths compute
-the same function (broadcasting in training, nearest Resize in the export graph).
+Training uses ``CompletionNet.forward(points [B, N, 3]) -> (coarse [B, C, 3], fine [B, M, 3])``, or
+with ``with_error=True`` also the error head's ``log_error [B, M]``: the network's own estimate of
+the log distance of each fine point to the true surface (normalised units), so the planner's
+filter can drop the points the network is unsure of (error_head, on by default for new models).
+Inference/export uses ``ExportWrapper(model)(x [1, 1, N, 3]) -> [1, 1, M, 3 or 4]`` (the 4th channel
+is log_error); both paths compute the same function (broadcasting in training, nearest Resize in
+the export graph).
 """
 
 import dataclasses
@@ -29,6 +33,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
 
+import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
@@ -46,6 +51,7 @@ class ModelConfig:
     folding_width: int = 256        # <= 256 keeps OpenCV latency ~M * width
     folding_layers: int = 2         # hidden layers in the folding MLP (first one is the split layer)
     use_bn: bool = True
+    error_head: bool = False        # a 4th output channel: log distance of each point to the surface
 
     @property
     def output_points(self) -> int:
@@ -144,7 +150,7 @@ class CompletionNet(nn.Module):
         self.fold_grid = nn.Conv2d(2, fw, 1, bias=False)
         self.fold_bn0 = nn.BatchNorm2d(fw) if bn else None
         self.fold_hidden = nn.ModuleList([ConvBlock(fw, fw, bn) for _ in range(cfg.folding_layers - 1)])
-        self.fold_out = nn.Conv2d(fw, 3, 1, bias=True)
+        self.fold_out = nn.Conv2d(fw, 4 if cfg.error_head else 3, 1, bias=True)
         self.register_buffer("grid", folding_grid(cfg).view(1, 2, 1, cfg.grid_size), persistent=False)
 
     # ---------------------------------------------------------------- shared pieces
@@ -163,8 +169,8 @@ class CompletionNet(nn.Module):
         return self.coarse_out(h)  # [B, 3*C], channel-major: view(B, 3, C)
 
     # ---------------------------------------------------------------- training path
-    def forward(self, pts: torch.Tensor):
-        """pts [B, N, 3] -> coarse [B, C, 3], fine [B, M, 3]."""
+    def forward(self, pts: torch.Tensor, with_error: bool = False):
+        """pts [B, N, 3] -> coarse [B, C, 3], fine [B, M, 3] (and log_error [B, M] with with_error)."""
         cfg = self.cfg
         B = pts.shape[0]
         x = pts.transpose(1, 2).unsqueeze(-1)              # [B, 3, N, 1]
@@ -184,8 +190,13 @@ class CompletionNet(nn.Module):
         for layer in self.fold_hidden:
             t = layer(t)
         center = coarse.expand(B, 3, cfg.num_coarse, cfg.grid_size).reshape(B, 3, M, 1)
-        fine = self.fold_out(t) + center                    # [B, 3, M, 1]
-        return coarse.squeeze(-1).transpose(1, 2), fine.squeeze(-1).transpose(1, 2)
+        out = self.fold_out(t)
+        fine = out[:, :3] + center                          # [B, 3, M, 1]
+        coarse, fine = coarse.squeeze(-1).transpose(1, 2), fine.squeeze(-1).transpose(1, 2)
+        if not with_error:
+            return coarse, fine
+        log_error = out[:, 3, :, 0] if cfg.error_head else torch.zeros_like(fine[..., 0])
+        return coarse, fine, log_error
 
 
 def _rep(x, sh: int, sw: int):
@@ -197,7 +208,8 @@ def _rep(x, sh: int, sw: int):
 
 
 class ExportWrapper(nn.Module):
-    """[1, 1, N, 3] -> [1, 1, M, 3] with OpenCV-4.6-friendly operators only.
+    """[1, 1, N, 3] -> [1, 1, M, 3] (or [1, 1, M, 4] with the error head: x, y, z, log_error) with
+    OpenCV-4.6-friendly operators only.
 
     Shapes are Python ints (no Shape/Gather in the graph); every broadcast is a nearest Resize
     (F.interpolate) to the exact target shape followed by a same-shape Add; the folding grid is a
@@ -211,6 +223,8 @@ class ExportWrapper(nn.Module):
         gdim = model.fold_global.in_channels
         # zero-weight 1x1 conv: a [1, 2, 1, 1] zero tensor computed from the data (no Slice op)
         self.register_buffer("zero_w", torch.zeros(2, gdim, 1, 1), persistent=False)
+        # identity on x, y, z and a zero 4th channel: [1, 3, M, 1] -> [1, 4, M, 1]
+        self.register_buffer("pad_w", torch.eye(4, 3).view(4, 3, 1, 1), persistent=False)
 
     def forward(self, x):  # x [1, 1, N, 3]
         m, cfg = self.m, self.m.cfg
@@ -238,8 +252,11 @@ class ExportWrapper(nn.Module):
         for layer in m.fold_hidden:
             t = layer(t)
         center = _rep(coarse, 1, G).reshape(1, 3, M, 1)
-        fine = m.fold_out(t) + center                        # [1, 3, M, 1]
-        return fine.permute(0, 3, 2, 1)                      # [1, 1, M, 3]
+        if cfg.error_head:
+            # add the centre to x, y, z only: a zero-padded centre, [c; 0] (a 1x1 conv, no Concat)
+            center = F.conv2d(center, self.pad_w)            # [1, 4, M, 1]
+        fine = m.fold_out(t) + center                        # [1, 3 or 4, M, 1]
+        return fine.permute(0, 3, 2, 1)                      # [1, 1, M, 3 or 4]
 
 
 def count_parameters(model: nn.Module) -> int:
@@ -255,9 +272,27 @@ def _aug(a: torch.Tensor, b: torch.Tensor):
     return A, B
 
 
+try:  # on CPU a k-d tree finds nearest neighbours ~10x faster than a dense distance matrix
+    from scipy.spatial import cKDTree
+except ImportError:  # pragma: no cover - e.g. a GPU image without scipy: the matrix path below
+    cKDTree = None
+
+
+def _kd_nn(a: torch.Tensor, b: torch.Tensor):
+    """[B, P] index into b of each a's nearest neighbour, per sample with a k-d tree (CPU)."""
+    an, bn = a.detach().numpy(), b.detach().numpy()
+    out = np.empty(an.shape[:2], dtype=np.int64)
+    for i in range(an.shape[0]):
+        out[i] = cKDTree(bn[i]).query(an[i], k=1, workers=2)[1]
+    return torch.from_numpy(out)
+
+
 def _nn_one_way(a: torch.Tensor, b: torch.Tensor, chunk: int = 0):
     """[B, P] index into b of the nearest neighbour of each point of a (no grad).  Distance matrices
-    are built `chunk` samples at a time (default: 4 on CPU, where small blocks are faster; 64 on GPU)."""
+    are built `chunk` samples at a time (default: 4 on CPU, where small blocks are faster; 64 on GPU);
+    on CPU with scipy a k-d tree per sample is used instead."""
+    if not a.is_cuda and cKDTree is not None:
+        return _kd_nn(a, b)
     if chunk <= 0:
         chunk = 64 if a.is_cuda else 4
     out = []
@@ -268,9 +303,21 @@ def _nn_one_way(a: torch.Tensor, b: torch.Tensor, chunk: int = 0):
     return torch.cat(out, 0)
 
 
-def _nn_index(a: torch.Tensor, b: torch.Tensor):
-    """For a [B, P, 3], b [B, Q, 3]: index in b of each a's nearest neighbour and vice versa."""
-    return _nn_one_way(a, b), _nn_one_way(b, a)
+def _nn_index(a: torch.Tensor, b: torch.Tensor, chunk: int = 0):
+    """For a [B, P, 3], b [B, Q, 3]: index in b of each a's nearest neighbour and vice versa, from
+    one distance matrix per chunk of samples (no grad; on CPU with scipy, k-d trees)."""
+    if not a.is_cuda and cKDTree is not None:
+        return _kd_nn(a, b), _kd_nn(b, a)
+    if chunk <= 0:
+        chunk = 64 if a.is_cuda else 4
+    ab, ba = [], []
+    with torch.no_grad():
+        for s in range(0, a.shape[0], chunk):
+            A, Bm = _aug(a[s:s + chunk], b[s:s + chunk])
+            D = torch.bmm(A, Bm.transpose(1, 2))
+            ab.append(D.min(2)[1])
+            ba.append(D.min(1)[1])
+    return torch.cat(ab, 0), torch.cat(ba, 0)
 
 
 def _gather(b: torch.Tensor, idx: torch.Tensor):

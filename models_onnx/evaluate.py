@@ -83,10 +83,11 @@ def main(argv=None):
     if args.onnx:
         from export_onnx import cv2_net, cv2_run
         net = cv2_net(args.onnx, args.threads)
+        import onnx
+        graph = onnx.load(args.onnx).graph
+        nch = int(graph.output[0].type.tensor_type.shape.dim[3].dim_value)  # 3, or 4 with the error head
         if model is None:
-            import onnx
-            dims = onnx.load(args.onnx).graph.input[0].type.tensor_type.shape.dim
-            num_points = int(dims[2].dim_value)
+            num_points = int(graph.input[0].type.tensor_type.shape.dim[2].dim_value)
 
     cols = ["identity", "mirror"] + (["network (torch)"] if model is not None else []) + \
            (["network (onnx, cv2)"] if net is not None else [])
@@ -107,7 +108,8 @@ def main(argv=None):
                 _, fine = model(part_t)
             per["network (torch)"].append(directional_cd_l2(gt_t, fine))
         if net is not None:
-            outs = [cv2_run(net, part[j].reshape(1, 1, num_points, 3)).reshape(-1, 3) for j in range(len(idx))]
+            # x, y, z (a 4th channel, the error head, is not a coordinate)
+            outs = [cv2_run(net, part[j].reshape(1, 1, num_points, 3)).reshape(-1, nch)[:, :3] for j in range(len(idx))]
             per["network (onnx, cv2)"].append(directional_cd_l2(gt_t, torch.from_numpy(np.stack(outs))))
         print("%d / %d samples, %.1f s" % (min(n, s + args.batch_size), n, time.time() - t0), flush=True)
     vals = {c: torch.cat(v).numpy() for c, v in per.items()}

@@ -4,7 +4,7 @@
   /usr/bin/python3 models_onnx/export_onnx.py --ckpt models_onnx/checkpoints/best.pt --data DIR
 
 Writes --onnx (default models_onnx/completion.onnx, input "partial" [1,1,N,3] -> output
-"completion" [1,1,M,3]) and --ref-dir (default models_onnx/reference_io/: input.npy, output.npy,
+"completion" [1,1,M,3], or [1,1,M,4] with the error head: x, y, z, log_error) and --ref-dir (default models_onnx/reference_io/: input.npy, output.npy,
 input.bin, output.bin (raw little-endian float32, row-major) and reference.json) for the C++ test.
 Fails (exit 1) if onnx.checker rejects the model, if cv2.dnn differs from torch by >= --tol, or if
 the file exceeds 20 MB.
@@ -122,17 +122,20 @@ def main(argv=None):
     ref_in, ref_desc = reference_input(cfg, args.data, args.split, args.index)
     ref_in = ref_in.reshape(1, 1, cfg.num_points, 3).astype(np.float32)
     results = {}
+    channels = 4 if cfg.error_head else 3  # x, y, z (+ log_error)
     for name, x in (("random", rand), ("reference", ref_in)):
         with torch.no_grad():
             yt = wrap(torch.from_numpy(x)).numpy()
-            _, fine = model(torch.from_numpy(x.reshape(1, cfg.num_points, 3)))
+            _, fine, log_err = model(torch.from_numpy(x.reshape(1, cfg.num_points, 3)), with_error=True)
+            if cfg.error_head:
+                fine = torch.cat([fine, log_err.unsqueeze(-1)], -1)
         yc = cv2_run(net, x)
         d = float(np.abs(yc.reshape(yt.shape) - yt).max()) if yc.size == yt.size else float("inf")
         dpath = float(np.abs(fine.numpy().reshape(yt.shape) - yt).max())
         results[name] = (yt, d)
         print("%-9s input: cv2 output %s, max |cv2 - torch| = %.3g, max |export path - training path| = %.3g"
               % (name, tuple(yc.shape), d, dpath))
-        if not (yc.shape == (1, 1, cfg.output_points, 3) and d < args.tol and dpath < args.tol):
+        if not (yc.shape == (1, 1, cfg.output_points, channels) and d < args.tol and dpath < args.tol):
             ok = False
     ts = []
     for _ in range(args.runs + 2):
@@ -153,7 +156,7 @@ def main(argv=None):
     meta = dict(
         onnx=os.path.basename(args.onnx), onnx_sha256=sha, onnx_bytes=size,
         input_name="partial", output_name="completion",
-        input_shape=[1, 1, cfg.num_points, 3], output_shape=[1, 1, cfg.output_points, 3],
+        input_shape=[1, 1, cfg.num_points, 3], output_shape=[1, 1, cfg.output_points, channels],
         dtype="float32", layout="row-major, little-endian; .bin files are raw, .npy the same arrays",
         input_source=ref_desc, output_source="torch %s (ExportWrapper), eval mode" % torch.__version__,
         cv2_max_abs_diff=results["reference"][1], tolerance=args.tol,

@@ -24,8 +24,8 @@ import torch
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from completion_data import ShardDataset, yaw_matrices  # noqa: E402
-from completion_model import (CompletionNet, ModelConfig, chamfer_l2, count_parameters,  # noqa: E402
-                              directional_cd_l2)
+from completion_model import (CompletionNet, ModelConfig, _gather, _nn_index, _nn_one_way,  # noqa: E402
+                              chamfer_l2, count_parameters, directional_cd_l2)
 
 CKPT_LIMIT_BYTES = 15 * 1000 * 1000
 CURVE_FIELDS = ["samples", "hours", "train_loss", "val_cd_l2_pred", "val_cd_l2_identity",
@@ -45,6 +45,10 @@ TRAIN_DEFAULTS = dict(
     lr_min=1e-5,
     alpha_schedule="0:0.1,20000:0.5,60000:1.0",  # fine-loss weight (samples:alpha, linear ramps)
     jitter=0.0,                  # std of Gaussian jitter on the partial (normalised units)
+    stretch=0.25,                # anisotropic scale augmentation: per-axis factor exp(U(-s, s)), then renormalised
+    missing_weight=2.0,          # extra weight of ground-truth points far from the partial (what is missing)
+    missing_radius=0.05,         # normalised distance at which a ground-truth point counts as missing
+    error_weight=0.05,           # weight of the error head's loss (log distance of each point to the surface)
     val_every=5000,              # samples between validations
     val_max=1000,                # validation samples used (first val_max of the split)
     save_every_min=10.0,
@@ -87,6 +91,14 @@ def lr_at(tc, samples):
     else:
         lr = max(tc["lr_min"], base * tc["lr_decay"] ** (samples // tc["lr_step_samples"]))
     return lr * f
+
+
+def renormalize(part, gt):
+    """Normalise both clouds again with the partial's bounding-box centre and max radius (as the
+    C++ predictor does, completion/normalization.h), after an augmentation changed them."""
+    c = 0.5 * (part.min(1, keepdim=True)[0] + part.max(1, keepdim=True)[0])
+    s = (part - c).norm(dim=-1).max(1, keepdim=True)[0].unsqueeze(-1).clamp_min(1e-9)
+    return (part - c) / s, (gt - c) / s
 
 
 def fmt_time(sec):
@@ -132,6 +144,7 @@ class Trainer:
             self.seed = int(ck["seed"]) if args.seed is None else args.seed
         else:
             mcfg = ModelConfig()
+            mcfg.error_head = not args.no_error_head
             for k in ("num_points", "num_coarse", "grid_size", "folding_width", "folding_layers"):
                 v = getattr(args, k)
                 if v is not None:
@@ -190,11 +203,23 @@ class Trainer:
         except FileNotFoundError:
             self.val_ds = None
             print("warning: no val split; validation skipped")
-        print("train samples %d (N=%d, M=%d), val samples %s"
-              % (len(self.train_ds), self.train_ds.num_partial_points, self.train_ds.num_gt_points,
-                 len(self.val_ds) if self.val_ds else 0))
+        # Leave one source out (e.g. --exclude-source flightgear: train on procedural objects only).
+        self.train_idx = self._indices(self.train_ds)
+        self.val_idx = self._indices(self.val_ds) if self.val_ds else None
+        print("train samples %d of %d (N=%d, M=%d), val samples %s%s"
+              % (len(self.train_idx), len(self.train_ds), self.train_ds.num_partial_points, self.train_ds.num_gt_points,
+                 len(self.val_idx) if self.val_ds else 0,
+                 ", excluding source %s" % args.exclude_source if args.exclude_source else ""))
         self._val_cache = None
         self.stop_flag = False
+
+    def _indices(self, ds):
+        if not self.args.exclude_source:
+            return np.arange(len(ds))
+        keep = [i for i in range(len(ds)) if ds.meta_of(i).get("source", "") != self.args.exclude_source]
+        if not keep:
+            raise SystemExit("no samples left in %s after --exclude-source %s" % (ds.split, self.args.exclude_source))
+        return np.array(keep)
 
     def _resume_path(self):
         r = self.args.resume
@@ -213,7 +238,7 @@ class Trainer:
 
     # ------------------------------------------------------------------ data
     def _batch(self, bs):
-        n = len(self.train_ds)
+        n = len(self.train_idx)
         epoch, off = divmod(self.samples, n)
         perm = np.random.default_rng([self.seed, 7, epoch]).permutation(n)
         idx = perm[off: off + bs]
@@ -221,28 +246,59 @@ class Trainer:
             perm2 = np.random.default_rng([self.seed, 7, epoch + 1]).permutation(n)
             idx = np.concatenate([idx, perm2[: bs - len(idx)]])
         rng = np.random.default_rng([self.seed, 11, self.step])
-        part, gt = self.train_ds.get(idx, self.mcfg.num_points, rng)
+        part, gt = self.train_ds.get(self.train_idx[idx], self.mcfg.num_points, rng)
         R = yaw_matrices(rng.uniform(0, 2 * math.pi, bs))
+        if self.tc["stretch"] > 0:  # anisotropic scale along world x, y, z, applied to both clouds
+            S = np.exp(rng.uniform(-self.tc["stretch"], self.tc["stretch"], (bs, 3))).astype(np.float32)
+            R = R * S[:, :, None]
         jit = rng.normal(0, 1, part.shape).astype(np.float32) if self.tc["jitter"] > 0 else None
         d = self.device
         Rt = torch.from_numpy(R).to(d).transpose(1, 2)
         part = torch.bmm(torch.from_numpy(part).to(d), Rt)
         gt = torch.bmm(torch.from_numpy(gt).to(d), Rt)
+        if self.tc["stretch"] > 0:
+            part, gt = renormalize(part, gt)
         if jit is not None:
             part = part + self.tc["jitter"] * torch.from_numpy(jit).to(d)
         return part, gt
+
+    def _loss(self, part, gt, alpha):
+        """Coarse and fine Chamfer (ground-truth points far from the partial weigh more: the
+        missing part is what the planner needs), plus the error head's log-distance loss."""
+        tc = self.tc
+        coarse, fine, log_err = self.model(part, with_error=True)
+        c1, c2 = chamfer_l2(coarse, gt)
+        with torch.no_grad():
+            d_gp = ((gt - _gather(part, _nn_one_way(gt, part))) ** 2).sum(-1).sqrt()
+            w = 1.0 + tc["missing_weight"] * torch.clamp(d_gp / tc["missing_radius"], max=1.0)
+            w = w / w.mean(1, keepdim=True)
+            i_fg, i_gf = _nn_index(fine, gt)
+        f_pg = ((fine - _gather(gt, i_fg)) ** 2).sum(-1)            # fine -> gt, [B, M]
+        f_gp = ((gt - _gather(fine, i_gf)) ** 2).sum(-1)            # gt -> fine, [B, Mgt]
+        lc = (c1 + c2).mean()
+        lf = (f_pg.mean(1) + (w * f_gp).mean(1)).mean()
+        loss = lc + alpha * lf
+        le = torch.zeros((), device=part.device)
+        if self.mcfg.error_head:
+            target = torch.log(f_pg.detach().sqrt() + 0.005)
+            le = torch.nn.functional.smooth_l1_loss(log_err, target)
+            loss = loss + tc["error_weight"] * le
+        return loss, lc, lf, le
 
     # ------------------------------------------------------------------ validation
     def validate(self):
         if self.val_ds is None:
             return None
-        n = min(len(self.val_ds), int(self.tc["val_max"]))
+        # an even spread over the (filtered) split, so every class and source is in it
+        take = np.linspace(0, len(self.val_idx) - 1, min(len(self.val_idx), int(self.tc["val_max"]))).astype(int)
+        vidx = np.unique(self.val_idx[take])
+        n = len(vidx)
         bs = 32 if self.dev_kind == "gpu" else 16
         self.model.eval()
         pred_d, sym, coarse_d, ident = [], [], [], []
         with torch.no_grad():
             for s in range(0, n, bs):
-                idx = np.arange(s, min(n, s + bs))
+                idx = vidx[s: s + bs]
                 part, gt = self.val_ds.get(idx, self.mcfg.num_points)
                 part, gt = torch.from_numpy(part).to(self.device), torch.from_numpy(gt).to(self.device)
                 coarse, fine = self.model(part)
@@ -366,7 +422,7 @@ class Trainer:
         next_val = (self.samples // tc["val_every"] + 1) * tc["val_every"]
         last_save = time.time()
         last_print, print_samples, print_t = time.time(), self.samples, time.time()
-        loss_acc, loss_n, c_acc, f_acc = 0.0, 0, 0.0, 0.0
+        loss_acc, loss_n, c_acc, f_acc, e_acc = 0.0, 0, 0.0, 0.0, 0.0
         since_val_loss, since_val_n = 0.0, 0
         lr = alpha = 0.0
         while not self.stop_flag:
@@ -380,11 +436,7 @@ class Trainer:
             for g in self.opt.param_groups:
                 g["lr"] = lr
             part, gt = self._batch(bs)
-            coarse, fine = self.model(part)
-            c1, c2 = chamfer_l2(coarse, gt)
-            f1, f2 = chamfer_l2(fine, gt)
-            lc, lf = (c1 + c2).mean(), (f1 + f2).mean()
-            loss = lc + alpha * lf
+            loss, lc, lf, le = self._loss(part, gt, alpha)
             self.opt.zero_grad()
             loss.backward()
             self.opt.step()
@@ -396,6 +448,7 @@ class Trainer:
             loss_acc += lv
             c_acc += float(lc)
             f_acc += float(lf)
+            e_acc += float(le)
             loss_n += 1
             since_val_loss += float(lf)
             since_val_n += 1
@@ -403,12 +456,12 @@ class Trainer:
             if now - last_print >= a.print_every:
                 rate = (self.samples - print_samples) / (now - print_t)
                 el = now - t0
-                print("samples %d | %.2f samples/s | loss %.6f (coarse %.6f, fine %.6f) | alpha %.2f | lr %.2e"
-                      " | %s / %s, ETA %s" % (self.samples, rate, loss_acc / loss_n, c_acc / loss_n,
-                                              f_acc / loss_n, alpha, lr, fmt_time(el), fmt_time(budget),
-                                              fmt_time(budget - el)), flush=True)
+                print("samples %d | %.2f samples/s | loss %.6f (coarse %.6f, fine %.6f, error %.4f) | alpha %.2f"
+                      " | lr %.2e | %s / %s, ETA %s" % (self.samples, rate, loss_acc / loss_n, c_acc / loss_n,
+                                                        f_acc / loss_n, e_acc / loss_n, alpha, lr, fmt_time(el),
+                                                        fmt_time(budget), fmt_time(budget - el)), flush=True)
                 last_print, print_samples, print_t = now, self.samples, now
-                loss_acc, loss_n, c_acc, f_acc = 0.0, 0, 0.0, 0.0
+                loss_acc, loss_n, c_acc, f_acc, e_acc = 0.0, 0, 0.0, 0.0, 0.0
             if self.samples >= next_val:
                 val_time = self._do_val(since_val_loss / max(since_val_n, 1), lr, alpha)
                 since_val_loss, since_val_n = 0.0, 0
@@ -437,6 +490,9 @@ def main(argv=None):
     ap.add_argument("--max-samples", type=int, default=0,
                     help="also stop once this many total samples are seen (0 = time budget only)")
     ap.add_argument("--print-every", type=float, default=30.0, help="seconds between progress lines")
+    ap.add_argument("--exclude-source", default="",
+                    help="leave one source out: drop samples whose meta 'source' is this (e.g. flightgear)")
+    ap.add_argument("--no-error-head", action="store_true", help="fresh start: no error head (3 output channels)")
     # training hyper-parameters (None = checkpoint's value on resume, else TRAIN_DEFAULTS)
     for k, v in TRAIN_DEFAULTS.items():
         ap.add_argument("--" + k.replace("_", "-"), type=type(v), default=None, help="default %r" % (v,))

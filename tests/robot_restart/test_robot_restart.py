@@ -37,7 +37,8 @@ class RobotRestart(unittest.TestCase):
         state = os.path.join(out, "state")
         procs = {}
         try:
-            procs["base"], master = net.start_base_station(free_port(), out, SCENE, 2)
+            # A restart is coming: the mission waits for robot 1 instead of counting it lost.
+            procs["base"], master = net.start_base_station(free_port(), out, SCENE, 2, extra_args=["lost_timeout:=300"])
 
             def start_robot(i):
                 procs["robot_%d" % i] = net.start_robot(i, master, out, "state_dir:=" + state)

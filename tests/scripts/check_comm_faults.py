@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""rostest checker for a mission over faulty communication (loss, latency, a scheduled silence
-of one robot): every planner stops (no deadlock); while the silent robot is cut off, the others
-plan without it, and after the silence it is back in their subgraphs; no delivered observation
-is lost (each robot's fusion holds every observation its inbox got); the relay really lost
-messages, and the fusion digests repaired them: at the end every robot holds every capture of
-every other robot."""
+"""rostest checker for a mission over faulty communication (loss, latency, a silence of one
+robot that the relay begins and ends on the mission's rounds, core PartitionSchedule): every
+planner stops (no deadlock); while the silent robot is cut off, the others plan without it, and
+after the silence it is back in their subgraphs; no delivered observation is lost (each robot's
+fusion holds every observation its inbox got); the relay really lost messages, and the fusion
+digests repaired them: at the end every robot holds every capture of every other robot.
+Decisions are placed before, inside or after the silence by their rounds, against the rounds
+the relay reports for its begin and end, not by wall time: the test holds at any machine speed."""
 import os
 import re
 import sys
@@ -13,6 +15,7 @@ import time
 import unittest
 
 import rospy
+import yaml
 from mapnbv_msgs.msg import Beacon, FusionStatus, Observation, PlannerStatus, RobotState
 from std_msgs.msg import String
 
@@ -43,6 +46,7 @@ class CommFaultsCheck(unittest.TestCase):
                     window["on"] = time.time()
                 elif msg.data.startswith("active: []") and "on" in window and "off" not in window:
                     window["off"] = time.time()
+                window["report"] = yaml.safe_load(msg.data)
 
         def on_fusion(msg):
             with lock:
@@ -111,11 +115,16 @@ class CommFaultsCheck(unittest.TestCase):
             for i in range(n):
                 self.assertTrue(statuses[i] and statuses[i][-1][1].status == "stopped",
                                 "robot %d did not stop: %s" % (i, summary[i]))
-            # The silence. Beacons age out after the planners' neighbour_timeout, so a decision
-            # early in the window may still count the silent robot; some inside it must not, on
-            # both sides.
+            # The silence, by rounds: the relay began it once robot 2 had decided round 1 and ended
+            # it once every robot had planned a round with the subgraph it implies.
+            part = window["report"]["partitions"][0]
+            began, ended = part["began_rounds"], part["ended_rounds"]
+            print("silence began at rounds %s, ended at rounds %s (relay clock %s -> %s)"
+                  % (began, ended, part["began"], part["ended"]))
+            self.assertTrue(began and ended, "the relay did not report the silence's rounds: %s" % part)
+            decided = {i: [s for t, s in statuses[i] if s.status != "stopped"] for i in range(n)}
+            inside = {i: [s for s in decided[i] if began[i] < s.round <= ended[i]] for i in range(n)}
             others = [i for i in range(n) if i != silent]
-            inside = {i: [s for t, s in statuses[i] if s.status != "stopped" and t0 <= t < t1] for i in range(n)}
             self.assertTrue(any(list(s.subgraph) == [silent] for s in inside[silent]),
                             "silent robot %d never planned alone during the silence: %s" % (silent, summary[silent]))
             dropped = [s for i in others for s in inside[i] if silent not in s.subgraph]
@@ -123,14 +132,14 @@ class CommFaultsCheck(unittest.TestCase):
                             % (silent, summary))
             for s in dropped:  # the others still plan together
                 self.assertEqual(sorted(s.subgraph), others, "robot %d lost its other neighbours: %s" % (s.robot_id, summary))
-            before = [s for i in others for t, s in statuses[i] if t < t0 and s.status != "stopped"]
+            before = [s for i in others for s in decided[i] if s.round <= began[i]]
             self.assertTrue(any(silent in s.subgraph for s in before), "robot %d was never in a subgraph before the "
                             "silence: %s" % (silent, summary))
-            # Rejoin: the others hear it again, and plan with it if they still plan after 1 s.
+            # Rejoin: the others hear it again, and plan with it if they still plan a round later.
             for i in others:
                 self.assertTrue([t for t in heard[i] if t > t1], "robot %d never heard robot %d again" % (i, silent))
                 self.assertFalse([t for t in heard[i] if t0 + 1.0 < t < t1], "robot %d heard silent robot %d" % (i, silent))
-            after = [s for i in others for t, s in statuses[i] if t >= t1 + 1.0]
+            after = [s for i in others for s in decided[i] if s.round > ended[i] + 1]
             if after:
                 self.assertTrue(any(silent in s.subgraph for s in after), "robot %d did not rejoin after the silence: %s"
                                 % (silent, summary))

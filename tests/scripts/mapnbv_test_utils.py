@@ -87,7 +87,7 @@ class TestNetwork:
                 pass
         return pids
 
-    def start_base_station(self, port, out_dir, scene, num_robots, seed=3):
+    def start_base_station(self, port, out_dir, scene, num_robots, seed=3, extra_args=()):
         """The ROS master, simulator, relay and mission monitor on the bridge's address
         (main_job.launch robots:=false; results in out_dir/results, output in
         out_dir/base_station.log), in a process group of its own. Returns (process, master URI)
@@ -96,7 +96,7 @@ class TestNetwork:
         log = open(os.path.join(out_dir, "base_station.log"), "a")
         p = subprocess.Popen(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "robots:=false",
                               "num_robots:=%d" % num_robots, "scene:=" + scene, "seed:=%d" % seed,
-                              "results_dir:=" + os.path.join(out_dir, "results")],
+                              "results_dir:=" + os.path.join(out_dir, "results")] + list(extra_args),
                              env=dict(os.environ, ROS_MASTER_URI=master, ROS_IP=self.base_ip),
                              stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         if not wait_for_param(master, "/use_sim_time", 60):

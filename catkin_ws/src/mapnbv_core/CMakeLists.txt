@@ -32,6 +32,7 @@ set(CORE_SOURCES
   src/sim/ray_caster.cc
   src/sim/surface_sampling.cc
   src/sim/scene.cc
+  src/sim/surface_distance.cc
   src/sim/simulator.cc
   src/sensing/camera_model.cc
   src/sensing/depth_segmentation.cc
@@ -54,11 +55,14 @@ set(CORE_SOURCES
   src/metrics/reconstruction_metrics.cc
   src/evaluation/mission_runner.cc
   src/evaluation/mission_trace.cc
+  src/evaluation/object_manifest.cc
   src/completion/normalization.cc
   src/completion/point_sampling.cc
   src/completion/npy_io.cc
   src/completion/predictor.cc
   src/completion/network_predictor.cc
+  src/completion/prediction_filter.cc
+  src/completion/partial_views.cc
 )
 
 if(catkin_FOUND)
@@ -83,12 +87,12 @@ target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
 foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate
-    benchmark_assignment view_space_ceiling)
+    benchmark_assignment view_space_ceiling evaluate_completion)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
 endforeach()
-foreach(tool run_mission evaluate view_space_ceiling)
+foreach(tool run_mission evaluate view_space_ceiling evaluate_completion)
   target_compile_definitions(mapnbv_${tool} PRIVATE
     MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config"
     MAPNBV_DEFAULT_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx/completion.onnx")
@@ -103,7 +107,7 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
-  test_view_assignment test_frontier test_view_spaces)
+  test_view_assignment test_frontier test_view_spaces test_partial_views)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(mapnbv_objects)
 
-# Pure data / Python package: procedural test objects (generate_objects.py), the default
-# mesh (meshes/default_airplane.obj) and the FlightGear AC3D fetcher (fetch_flightgear.py).
+# Pure data / Python package: procedural test objects (generate_objects.py and its modules
+# in scripts/procedural/), the default mesh (meshes/default_airplane.obj) and the FlightGear
+# AC3D fetcher (fetch_flightgear.py).
 find_package(catkin REQUIRED)
 catkin_package()
 
@@ -10,6 +11,10 @@ catkin_install_python(PROGRAMS
   scripts/generate_objects.py
   scripts/fetch_flightgear.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# generate_objects.py imports its modules from procedural/ next to its real path.
+install(DIRECTORY scripts/procedural
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  FILES_MATCHING PATTERN "*.py")
 
 install(DIRECTORY meshes
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

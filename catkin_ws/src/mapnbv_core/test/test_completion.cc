@@ -203,6 +203,7 @@ TEST(NpyIo, ErrorsNameTheFile) {
 }
 
 #include "mapnbv/completion/predictor.h"
+#include "mapnbv/metrics/reconstruction_metrics.h"
 
 TEST(Predictor, RegistryAndIdentity) {
   PredictorConfig c;
@@ -224,6 +225,7 @@ TEST(Predictor, PrincipalSymmetryPredictsTheFarSideOfABox) {
     for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(2.f, y, z);
   PredictorConfig c;
   c.type = "principal_symmetry";
+  c.filter.enabled = false;  // the raw reflections
   const PointCloud pred = Predictor::create(c)->predict(obs);
   EXPECT_EQ(pred.size(), 4 * obs.size());
   int far_face = 0, far_end = 0;
@@ -234,4 +236,91 @@ TEST(Predictor, PrincipalSymmetryPredictsTheFarSideOfABox) {
   EXPECT_GT(far_face, 300);
   EXPECT_GT(far_end, 50);
   for (const auto& p : pred) EXPECT_LE(p.head<2>().cwiseAbs().maxCoeff(), 2.0f + 1e-3f);  // within the footprint
+}
+
+namespace {
+// The -y long face and the +x end of a 4 x 1 x 1 box centred at the origin (an oblique view).
+PointCloud obliqueBoxView() {
+  PointCloud obs;
+  for (float x = -2; x <= 2.001f; x += 0.1f)
+    for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(x, -0.5f, z);
+  for (float y = -0.5f; y <= 0.501f; y += 0.1f)
+    for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(2.f, y, z);
+  return obs;
+}
+}  // namespace
+
+TEST(Predictor, FilteredPredictionKeepsTheObservationAndAddsOnlyTheMissing) {
+  const PointCloud obs = obliqueBoxView();
+  PredictorConfig c;
+  c.type = "principal_symmetry";
+  c.filter.voxel_size = 0.1;
+  FilterStats stats;
+  const PointCloud pred = Predictor::create(c)->predict(obs, &stats);
+  // Every observed point is there, first and unchanged.
+  ASSERT_GE(pred.size(), obs.size());
+  for (std::size_t i = 0; i < obs.size(); ++i) EXPECT_EQ(pred[i], obs[i]);
+  // The reflections that land on observed surface were dropped; the far face and end were kept.
+  EXPECT_GT(stats.near_observed, 0u);
+  EXPECT_EQ(stats.kept, pred.size() - obs.size());
+  const NearestNeighbors seen(obs);
+  int far_face = 0;
+  for (std::size_t i = obs.size(); i < pred.size(); ++i) {
+    EXPECT_GT(seen.squaredDistance(pred[i]), static_cast<float>(std::pow(1.5 * 0.1, 2)) - 1e-6f);
+    far_face += std::abs(pred[i].y() - 0.5f) < 0.02f;
+  }
+  EXPECT_GT(far_face, 300);
+}
+
+TEST(Predictor, FilterDropsStraysFarPointsAndUncertainPoints) {
+  PointCloud obs;  // the -y long face of a 4 x 1 x 1 box: extent bound 0.5 * 4 = 2 m around it
+  for (float x = -2; x <= 2.001f; x += 0.1f)
+    for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(x, -0.5f, z);
+  PointCloud predicted;
+  for (float x = -2; x <= 2.001f; x += 0.1f)  // a plausible far face, dense
+    for (float z = 0; z <= 1.001f; z += 0.1f) predicted.emplace_back(x, 0.5f, z);
+  const std::size_t plausible = predicted.size();
+  predicted.emplace_back(0.f, 1.2f, 0.5f);    // a stray 0.7 m off the far face, inside the bound
+  predicted.emplace_back(0.f, 30.f, 0.5f);    // far outside the observed extent
+  predicted.emplace_back(std::nanf(""), 0.f, 0.f);
+  PredictionFilterConfig f;
+  f.voxel_size = 0.1;
+  FilterStats s;
+  PointCloud out = filterPrediction(obs, predicted, nullptr, f, &s);
+  EXPECT_EQ(s.outside_extent, 1u);
+  EXPECT_EQ(s.outliers, 1u);
+  EXPECT_EQ(s.kept, plausible);
+  EXPECT_EQ(out.size(), obs.size() + plausible);
+  // The network's own error estimate: points above max_error go.
+  std::vector<float> errors(predicted.size(), 0.01f);
+  for (std::size_t i = 0; i < plausible / 2; ++i) errors[i] = 0.5f;
+  f.max_error = 0.1;
+  out = filterPrediction(obs, predicted, &errors, f, &s);
+  EXPECT_EQ(s.uncertain, plausible / 2);
+  EXPECT_EQ(s.kept, plausible - plausible / 2);
+  // Nothing predicted beyond the observation: the observation itself.
+  EXPECT_EQ(filterPrediction(obs, obs, nullptr, f, &s).size(), obs.size());
+  EXPECT_EQ(s.near_observed, obs.size());
+}
+
+TEST(Predictor, MirrorFillsTheUnseenPartOfASymmetricShape) {
+  // A "T" symmetric about its (rotated) long axis: a strip |y| <= 0.6 along x in [0, 4] with a
+  // head |y| <= 1.2 at x in [3, 4]. Unseen: the corner of the head at y < -0.6, x > 3.5. The
+  // mirror about the symmetry plane (found by the search, not given) must fill it.
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(0.61f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  PointCloud seen, unseen;
+  for (float x = 0; x <= 4.001f; x += 0.1f)
+    for (float y = -1.2f; y <= 1.2001f; y += 0.1f) {
+      if (std::abs(y) > 0.6001f && x < 2.999f) continue;
+      (y < -0.6001f && x > 3.5001f ? unseen : seen).push_back(R * Point(x, y, 0.f));
+    }
+  PredictorConfig c;
+  c.type = "mirror";
+  c.filter.enabled = false;
+  const PointCloud pred = Predictor::create(c)->predict(seen);
+  ASSERT_EQ(pred.size(), 2 * seen.size());
+  const NearestNeighbors nn(pred);
+  double worst = 0;
+  for (const auto& p : unseen) worst = std::max(worst, static_cast<double>(nn.squaredDistance(p)));
+  EXPECT_LT(std::sqrt(worst), 0.15);
 }

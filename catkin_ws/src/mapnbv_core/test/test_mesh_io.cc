@@ -83,3 +83,49 @@ TEST(MeshPlacement, UnknownUpAxisIsAnError) {
   p.up_axis = "w";
   EXPECT_THROW(placeMesh(p, "target", &m), InputError);
 }
+
+TEST(MeshPlacement, StretchChangesProportionsBeforeTheSize) {
+  TriangleMesh m = test::box(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  MeshPlacement p;
+  p.stretch = Eigen::Vector3d(2.0, 1.0, 0.5);
+  p.size = 4.0;
+  placeMesh(p, "box", &m);
+  const Eigen::Vector3f s = m.bounds().sizes();
+  EXPECT_NEAR(s.x(), 4.0f, 1e-5);  // the longest side is `size` after the stretch
+  EXPECT_NEAR(s.y(), 2.0f, 1e-5);
+  EXPECT_NEAR(s.z(), 1.0f, 1e-5);
+  TriangleMesh bad = test::box(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  p.stretch = Eigen::Vector3d(1.0, 0.0, 1.0);
+  try {
+    placeMesh(p, "box", &bad);
+    FAIL() << "a zero stretch must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("box:stretch"), std::string::npos) << e.what();
+  }
+}
+
+#include "mapnbv/sim/surface_distance.h"
+
+TEST(SurfaceDistance, ExactDistancesToABox) {
+  const SurfaceDistance d(test::box(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 2, 3)));
+  const PointCloud q{{0.5f, 1.0f, 1.5f},    // inside: 0.5 from the x faces
+                     {0.5f, 1.0f, 3.0f},    // on the top face
+                     {2.0f, 1.0f, 1.5f},    // 1 outside +x
+                     {2.0f, 3.0f, 4.0f}};   // off a corner: (1, 1, 1)
+  const std::vector<float> d2 = d.squaredDistances(q);
+  ASSERT_EQ(d2.size(), 4u);
+  EXPECT_NEAR(d2[0], 0.25f, 1e-5);
+  EXPECT_NEAR(d2[1], 0.0f, 1e-6);
+  EXPECT_NEAR(d2[2], 1.0f, 1e-5);
+  EXPECT_NEAR(d2[3], 3.0f, 1e-5);
+  EXPECT_THROW(SurfaceDistance(TriangleMesh{}), InputError);
+}
+
+TEST(SurfaceDistance, ClosestPointOnTriangleRegions) {
+  const Eigen::Vector3f a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(closestPointOnTriangle(Eigen::Vector3f(-1, -1, 0), a, b, c).isApprox(a));
+  EXPECT_TRUE(closestPointOnTriangle(Eigen::Vector3f(2, -0.5f, 0), a, b, c).isApprox(b));
+  EXPECT_TRUE(closestPointOnTriangle(Eigen::Vector3f(0.5f, -1, 0), a, b, c).isApprox(Eigen::Vector3f(0.5f, 0, 0)));
+  EXPECT_TRUE(closestPointOnTriangle(Eigen::Vector3f(1, 1, 0), a, b, c).isApprox(Eigen::Vector3f(0.5f, 0.5f, 0)));
+  EXPECT_TRUE(closestPointOnTriangle(Eigen::Vector3f(0.2f, 0.2f, 5), a, b, c).isApprox(Eigen::Vector3f(0.2f, 0.2f, 0)));
+}

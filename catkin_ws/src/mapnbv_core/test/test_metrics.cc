@@ -58,3 +58,29 @@ TEST(Metrics, NearestNeighbourMatchesBruteForce) {
     EXPECT_NEAR(nn.squaredDistance(p), best, 1e-7);
   }
 }
+
+TEST(Metrics, KNearestAreSortedAndMatchBruteForce) {
+  PointCloud pts;
+  for (int i = 0; i < 20; ++i) pts.emplace_back(static_cast<float>(i), 0.f, 0.f);
+  NearestNeighbors nn(pts);
+  const std::vector<float> d = nn.kNearestSquared(Point(4.2f, 0.f, 0.f), 3);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_NEAR(d[0], 0.04f, 1e-5);   // x = 4
+  EXPECT_NEAR(d[1], 0.64f, 1e-5);   // x = 5
+  EXPECT_NEAR(d[2], 1.44f, 1e-5);   // x = 3
+  EXPECT_EQ(nn.kNearestSquared(Point(0, 0, 0), 50).size(), 20u);  // no more than the cloud holds
+  EXPECT_TRUE(NearestNeighbors({}).kNearestSquared(Point(0, 0, 0), 3).empty());
+}
+
+TEST(Metrics, FScoreCountsBothDirections) {
+  // Ground truth x = 0..9; the cloud has x = 0..4 (half the truth) plus 5 points far away.
+  PointCloud gt, cloud;
+  for (int i = 0; i < 10; ++i) gt.emplace_back(static_cast<float>(i), 0.f, 0.f);
+  for (int i = 0; i < 5; ++i) cloud.emplace_back(static_cast<float>(i), 0.f, 0.f);
+  for (int i = 0; i < 5; ++i) cloud.emplace_back(static_cast<float>(i), 50.f, 0.f);
+  const FScore f = fScore(gt, cloud, 0.1);
+  EXPECT_NEAR(f.recall, 0.5, 1e-12);
+  EXPECT_NEAR(f.precision, 0.5, 1e-12);
+  EXPECT_NEAR(f.fscore, 0.5, 1e-12);
+  EXPECT_EQ(fScore(gt, {}, 0.1).fscore, 0.0);
+}

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
+
+#include "mapnbv/common/registry.h"
 
 #include "mapnbv/evaluation/mission_runner.h"
 #include "mapnbv/sim/mesh_io.h"
@@ -158,4 +161,94 @@ TEST(MissionRunner, CentralizedOptimalSeesAtLeastAsMuchAsGreedyInItsFirstRound) 
   const auto optimal = first_round_points("centralized_optimal");
   const auto greedy = first_round_points("centralized_greedy");
   EXPECT_GE(optimal + optimal / 20, greedy);  // points seen follow the predicted gain up to noise
+}
+
+// A prediction with far strays: the observation plus a share of points scattered far out (what
+// a network does on an object unlike anything it saw in training).
+class FarOutlierPredictor : public Predictor {
+ public:
+  using Predictor::Predictor;
+  RawPrediction predictRaw(const PointCloud& observed) const override {
+    RawPrediction r{observed, {}};
+    const std::size_t n = static_cast<std::size_t>(share() * observed.size());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.f, 1.f), d(100.f, 200.f);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point dir = upwards() ? Point(0.f, 0.f, 1.f) : Point(u(rng), u(rng), 0.3f * std::abs(u(rng))).normalized();
+      r.points.push_back(observed[i % observed.size()] + (upwards() ? 1000.f : d(rng)) * dir);
+    }
+    return r;
+  }
+  virtual double share() const { return 0.01; }  // 1%, 100-200 m out in all directions
+  virtual bool upwards() const { return false; }
+};
+class ManyFarOutliersPredictor : public FarOutlierPredictor {
+ public:
+  using FarOutlierPredictor::FarOutlierPredictor;
+  double share() const override { return 0.5; }  // half of them
+};
+class SkyOutliersPredictor : public FarOutlierPredictor {
+ public:
+  using FarOutlierPredictor::FarOutlierPredictor;
+  double share() const override { return 0.5; }
+  bool upwards() const override { return true; }  // 1 km above: the paper's rings land 1 km out
+};
+MAPNBV_REGISTER(Predictor, FarOutlierPredictor, "test_far_outliers");
+MAPNBV_REGISTER(Predictor, ManyFarOutliersPredictor, "test_many_far_outliers");
+MAPNBV_REGISTER(Predictor, SkyOutliersPredictor, "test_sky_outliers");
+
+namespace {
+// A compact closed blob of 20 m (like a 3-D scan), two robots, the injected prediction.
+MissionConfig blobMission(const std::string& name, const std::string& predictor) {
+  const std::string dir = test::tempDir(name);
+  writeObj(dir + "/blob.obj", test::bumpyBlob(10.f));
+  MissionConfig c;
+  c.sim.scene.target.mesh = dir + "/blob.obj";
+  c.sim.scene.target.placement.size = 20.0;
+  c.sim.scene.ground_truth.samples = 4000;
+  c.sim.camera.width = 120;
+  c.sim.camera.height = 90;
+  c.sim.motion_mode = "teleport";
+  c.sim.num_robots = 2;
+  c.sim.seed = 3;
+  c.fusion.object_size = 0.0;
+  c.strategy.predictor.type = predictor;
+  c.strategy.planner.distance = "euclidean";
+  c.strategy.planner.visibility.type = "zbuffer";
+  c.stopping.max_iterations = 8;
+  return c;
+}
+double finalCoverage(const MissionConfig& c) {
+  const auto records = MissionRunner(c).run();
+  return records.back().team.coverage;
+}
+}  // namespace
+
+TEST(MissionRobustness, StrayPredictedPointsDoNotEndTheMissionOnACompactObject) {
+  // The filter drops the strays (extent bound) before the planner sees them.
+  EXPECT_GE(finalCoverage(blobMission("blob_filtered", "test_many_far_outliers")), 0.8);
+  // Without the filter: placing the views by a percentile of the points, not their maximum,
+  // keeps a few strays from throwing every view out; the strays' few voxels of gain count as
+  // none, so the planner plans on the fallback prediction.
+  MissionConfig few = blobMission("blob_percentile", "test_far_outliers");
+  few.strategy.predictor.filter.enabled = false;
+  few.strategy.planner.candidates.extent_percentile = 0.95;
+  EXPECT_GE(finalCoverage(few), 0.8);
+}
+
+TEST(MissionRobustness, FallbackPlansOnTheObservationWhenThePredictionGivesNothing) {
+  // Half the prediction 1 km up and the paper's maximum extent: every view lands 1 km out, beyond
+  // the camera's range, and no candidate has gain.
+  MissionConfig c = blobMission("blob_fallback", "test_sky_outliers");
+  c.strategy.predictor.filter.enabled = false;
+  c.strategy.planner.candidates.extent_percentile = 1.0;
+  c.strategy.planner.fallback = "none";
+  const double without = finalCoverage(c);
+  EXPECT_LT(without, 0.7) << "the injected prediction should break the mission without a fallback";
+  c.strategy.planner.fallback = "far_side";
+  std::vector<RoundRecord> records = MissionRunner(c).run();
+  EXPECT_GE(records.back().team.coverage, 0.8);
+  int fallbacks = 0;
+  for (const auto& r : records) fallbacks += !r.fallback.empty();
+  EXPECT_GT(fallbacks, 0) << "the rescue must be the fallback's, and said";
 }

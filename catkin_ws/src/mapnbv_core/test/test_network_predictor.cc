@@ -52,6 +52,7 @@ TEST(CompletionNetwork, PredictionIsInTheWorldFrameOfTheObservation) {
   PredictorConfig c;
   c.type = "network";
   c.model_path = kModels + "/completion.onnx";
+  c.filter.enabled = false;  // the network's output alone
   const PointCloud pred = Predictor::create(c)->predict(world);
   ASSERT_EQ(pred.size(), 2048u);
   Eigen::Vector3f mean = Eigen::Vector3f::Zero();

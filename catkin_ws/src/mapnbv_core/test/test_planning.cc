@@ -202,9 +202,16 @@ TEST(NbvSelection, ClosestViewAboveLambdaOfMaxGain) {
   ASSERT_EQ(d.status, NbvDecision::Status::kChosen);
   EXPECT_LT(d.chosen().distance, 1e-6 + (views[3].position - here.translation()).norm() + 1e-9);
   EXPECT_GE(d.chosen().gain, 0.9 * d.max_gain);
-  // Everything observed: nothing to gain, hold.
-  const NbvDecision none = planner.decide(here, predicted, predicted, nullptr, {});
+  // Everything observed: nothing to gain, hold (without a fallback: the far-side prior would
+  // put a second sphere behind this one, which only free space seen in a mission refutes).
+  NbvPlannerConfig paper = smallPlannerConfig();
+  paper.fallback = "none";
+  const NbvDecision none = NbvPlanner(paper).decide(here, predicted, predicted, nullptr, {});
   EXPECT_EQ(none.status, NbvDecision::Status::kNoGain);
+  EXPECT_TRUE(none.fallback.empty());
+  const NbvDecision rescued = planner.decide(here, predicted, predicted, nullptr, {});
+  EXPECT_EQ(rescued.status, NbvDecision::Status::kChosen);
+  EXPECT_NE(rescued.fallback.find("no candidate view would see anything new"), std::string::npos) << rescued.fallback;
   EXPECT_THROW(planner.decide(here, {}, {}, nullptr, {}), InputError);
 }
 
@@ -269,4 +276,56 @@ TEST(PathPlanner, AStartInUnknownSpaceNearTheObjectCanStillLeave) {
   EXPECT_NEAR(path->length, 5.2, 1e-6);
   // But a goal in unknown space near the object stays infeasible.
   EXPECT_FALSE(planner.plan(Eigen::Vector3d(-8, 0, 2), Eigen::Vector3d(-2.8, 1.5, 2)).has_value());
+}
+
+TEST(CommunicationGraph, PartitionsBeginAndEndOnWhatTheMissionDoes) {
+  // Robot 2 is cut off once it has decided round 1, until every robot has planned one round with
+  // the subgraph the cut implies ({0, 1} and {2}); a 60 s limit as well.
+  PartitionSpec cut;
+  cut.partition.groups = {{0, 1}};
+  cut.start_after = {2, 1};
+  cut.end_after_rounds_apart = 1;
+  cut.max_duration = 60.0;
+  PartitionSchedule s({cut}, 3);
+  ASSERT_TRUE(s.eventDriven());
+  const auto& p = s.partitions()[0];
+  for (int r = 0; r < 2; ++r)
+    for (int id = 0; id < 3; ++id) {
+      EXPECT_FALSE(p.active(10.0 * r + id));
+      const bool changed = s.onDecision(id, r, {0, 1, 2}, false, 10.0 * r + id);
+      EXPECT_EQ(changed, r == 1 && id == 2);
+    }
+  EXPECT_TRUE(p.active(12.5));
+  EXPECT_EQ(s.beganAtRounds(0), (std::vector<int>{1, 1, 1}));
+  // Round 2: robot 0 still counts robot 2 (its beacon not yet aged out), robot 1 already not.
+  EXPECT_FALSE(s.onDecision(0, 2, {0, 1, 2}, false, 20.0));
+  EXPECT_FALSE(s.onDecision(1, 2, {0, 1}, false, 21.0));
+  EXPECT_FALSE(s.onDecision(2, 2, {2}, false, 22.0));
+  EXPECT_TRUE(p.active(22.5));
+  EXPECT_TRUE(s.onDecision(0, 3, {0, 1}, false, 30.0));  // now everyone has planned apart
+  EXPECT_FALSE(p.active(30.0));
+  EXPECT_NEAR(p.end, 30.0, 1e-12);
+  EXPECT_EQ(s.endedAtRounds(0), (std::vector<int>{3, 2, 2}));
+  // The time limit, and a robot that stops counts as done.
+  PartitionSchedule limited({cut}, 3);
+  limited.onDecision(2, 1, {0, 1, 2}, false, 5.0);
+  EXPECT_FALSE(limited.update(64.0));
+  EXPECT_TRUE(limited.update(65.0));
+  EXPECT_FALSE(limited.partitions()[0].active(65.0));
+  PartitionSchedule stops({cut}, 3);
+  stops.onDecision(2, 1, {0, 1, 2}, false, 5.0);
+  stops.onDecision(0, 2, {0, 1}, false, 6.0);
+  stops.onDecision(1, 2, {0, 1}, false, 7.0);
+  EXPECT_TRUE(stops.onDecision(2, 2, {}, true, 8.0));
+  // Fixed times still work, and report the rounds at their edges.
+  PartitionSpec fixed;
+  fixed.partition = {10.0, 20.0, {{0, 1}}};
+  PartitionSchedule f({fixed}, 3);
+  EXPECT_FALSE(f.eventDriven());
+  f.onDecision(0, 0, {0, 1, 2}, false, 5.0);
+  EXPECT_TRUE(f.update(10.0));
+  EXPECT_EQ(f.beganAtRounds(0), (std::vector<int>{0, -1, -1}));
+  EXPECT_TRUE(f.partitions()[0].active(15.0));
+  EXPECT_TRUE(f.update(20.0));
+  EXPECT_FALSE(f.partitions()[0].active(20.0));
 }

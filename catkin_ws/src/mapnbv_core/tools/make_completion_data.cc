@@ -1,8 +1,11 @@
 // Training data for the point-cloud completion network: for every object of one or more mesh
-// manifests, simulate a team's fused partial cloud (1..4 depth views from robots that start close
-// together), pair it with the object's full ground-truth surface cloud, normalise both with the
-// partial's normalisation (mapnbv/completion/normalization.h, the same code the ROS prediction
-// node uses) and write fixed-size float32 .npy shards plus CSV metadata.
+// manifests, simulate what a team has fused after some views (1 to many, from anywhere on the
+// view spaces: a team that starts together, opposite sides, spread out, from above; with depth
+// noise that grows with range, dropped pixels and occluders), pair it with the object's full
+// ground-truth surface cloud, normalise both with the partial's normalisation
+// (mapnbv/completion/normalization.h, the same code the prediction node uses) and write
+// fixed-size float32 .npy shards plus CSV metadata. Each object also appears stretched
+// (anisotropic scale), so proportions vary beyond the meshes we have.
 //
 //   mapnbv_make_completion_data --manifest data/procedural/manifest.yaml
 //       --manifest data/flightgear/manifest.yaml --out data/completion --seed 1
@@ -12,62 +15,57 @@
 // Deterministic for a seed, independent of --threads. Exit status: 0 ok, 1 no object succeeded,
 // 2 bad command line or manifest.
 #include <omp.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <random>
 #include <regex>
-#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "mapnbv/common/errors.h"
-#include "mapnbv/common/transforms.h"
+#include "mapnbv/common/random.h"
 #include "mapnbv/completion/normalization.h"
 #include "mapnbv/completion/npy_io.h"
+#include "mapnbv/completion/partial_views.h"
 #include "mapnbv/completion/point_sampling.h"
+#include "mapnbv/evaluation/object_manifest.h"
 #include "mapnbv/mapping/voxel_cloud.h"
-#include "mapnbv/sensing/camera_model.h"
-#include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv/sim/scene.h"
+#include "mapnbv/common/command_line.h"
 
 using namespace mapnbv;
 namespace fs = std::filesystem;
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// Options
-// ---------------------------------------------------------------------------------------------
 struct Options {
   std::vector<std::string> manifests;
   std::string out;
-  int samples_per_object = 64;
-  int input_points = 2048;
+  int samples_per_object = 32;
+  int input_points = 1024;
   int gt_points = 2048;
-  int views_min = 1;
-  int views_max = 4;
+  TrainingViewConfig views;
+  int stretch_variants = 4;     // the object as it is, plus stretched copies
+  double stretch_max = 1.5;     // per-axis factor in [1/s, s]
+  double noise_max = 0.004;     // per sample: noise_stddev ~ U(0, max) x object size
+  double noise_quadratic_max = 0.003;
+  double dropout_max = 0.1;
+  double occluder_prob = 0.25;
+  double voxel_ratio = 0.01;    // fused cloud voxel x object size (fusion.yaml's default)
   double val_fraction = 0.15;
   std::uint64_t seed = 1;
-  double noise_stddev = 0.003;    // * object size, on depth
-  double distance_margin = 0.1;   // * object size, added to the view distance
-  double independent_prob = 0.3;  // probability that view azimuths are independent (not team-like)
-  int image_width = 160;
-  int image_height = 120;
+  int image_width = 240;
+  int image_height = 180;
   double hfov_deg = 90.0;
   int shard_size = 2048;
   int threads = 0;
@@ -77,222 +75,52 @@ struct Options {
 
 const char* kUsage =
     "usage: mapnbv_make_completion_data --manifest FILE [--manifest FILE ...] --out DIR\n"
-    "  [--samples-per-object K=64] [--input-points N=2048] [--gt-points M=2048]\n"
-    "  [--views-min 1] [--views-max 4] [--val-fraction 0.15] [--seed S=1]\n"
-    "  [--noise-stddev 0.003 (x object size)] [--distance-margin 0.1 (x object size)]\n"
-    "  [--independent-prob 0.3] [--image-width 160] [--image-height 120] [--hfov-deg 90]\n"
-    "  [--shard-size 2048] [--threads T (0 = all cores)]\n"
+    "  [--samples-per-object K=32] [--input-points N=1024] [--gt-points M=2048]\n"
+    "  [--views-min 1] [--views-max 8] [--cap-prob 0.15] [--pitched-prob 0.5]\n"
+    "  [--stretch-variants 4] [--stretch-max 1.5] [--noise-max 0.004 (x object size)]\n"
+    "  [--noise-quadratic-max 0.003] [--dropout-max 0.1] [--occluder-prob 0.25] [--voxel-ratio 0.01]\n"
+    "  [--val-fraction 0.15] [--seed S=1] [--distance-margin 0.1 (x object size)]\n"
+    "  [--image-width 240] [--image-height 180] [--hfov-deg 90] [--shard-size 2048] [--threads T (0 = all cores)]\n"
     "Manifest: YAML with a top-level list, or objects: [...], of {file (relative to the manifest's\n"
     "folder), class, up_axis (default z), drop_objects: [...], id}; an optional top-level\n"
-    "drop_objects: [...] applies to every entry.\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-double parseDouble(const std::string& flag, const std::string& v) {
-  std::size_t used = 0;
-  double d = 0;
-  try {
-    d = std::stod(v, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used != v.size() || v.empty() || !std::isfinite(d)) throw UsageError(flag + ": expected a number, got '" + v + "'");
-  return d;
-}
-
-long long parseInt(const std::string& flag, const std::string& v) {
-  std::size_t used = 0;
-  long long i = 0;
-  try {
-    i = std::stoll(v, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used != v.size() || v.empty()) throw UsageError(flag + ": expected an integer, got '" + v + "'");
-  return i;
-}
-
-int intIn(const std::string& flag, const std::string& v, long long lo, long long hi) {
-  const long long i = parseInt(flag, v);
-  if (i < lo || i > hi)
-    throw UsageError(flag + ": expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v);
-  return static_cast<int>(i);
-}
+    "drop_objects: [...] applies to every entry. See models_onnx/DATA.md.\n";
 
 Options parseArgs(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    }
-    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
-    if (i + 1 >= argc) throw UsageError(a + ": missing value");
-    const std::string v = argv[++i];
-    if (a == "--manifest") o.manifests.push_back(v);
-    else if (a == "--out") o.out = v;
-    else if (a == "--samples-per-object") o.samples_per_object = intIn(a, v, 1, 1000000);
-    else if (a == "--input-points") o.input_points = intIn(a, v, 1, 1000000);
-    else if (a == "--gt-points") o.gt_points = intIn(a, v, 1, 1000000);
-    else if (a == "--views-min") o.views_min = intIn(a, v, 1, 64);
-    else if (a == "--views-max") o.views_max = intIn(a, v, 1, 64);
-    else if (a == "--val-fraction") o.val_fraction = parseDouble(a, v);
-    else if (a == "--seed") {
-      const long long s = parseInt(a, v);
-      if (s < 0) throw UsageError("--seed: expected a non-negative integer, got " + v);
-      o.seed = static_cast<std::uint64_t>(s);
-    } else if (a == "--noise-stddev") o.noise_stddev = parseDouble(a, v);
-    else if (a == "--distance-margin") o.distance_margin = parseDouble(a, v);
-    else if (a == "--independent-prob") o.independent_prob = parseDouble(a, v);
-    else if (a == "--image-width") o.image_width = intIn(a, v, 8, 8192);
-    else if (a == "--image-height") o.image_height = intIn(a, v, 8, 8192);
-    else if (a == "--hfov-deg") o.hfov_deg = parseDouble(a, v);
-    else if (a == "--shard-size") o.shard_size = intIn(a, v, 1, 10000000);
-    else if (a == "--threads") o.threads = intIn(a, v, 0, 1024);
-    else throw UsageError("unknown option '" + a + "'");
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    const std::string& a = p.flag();
+    if (a == "--manifest") o.manifests.push_back(p.value());
+    else if (a == "--out") o.out = p.value();
+    else if (a == "--samples-per-object") o.samples_per_object = p.intIn(1, 1000000);
+    else if (a == "--input-points") o.input_points = p.intIn(1, 1000000);
+    else if (a == "--gt-points") o.gt_points = p.intIn(1, 1000000);
+    else if (a == "--views-min") o.views.views_min = p.intIn(1, 64);
+    else if (a == "--views-max") o.views.views_max = p.intIn(1, 64);
+    else if (a == "--cap-prob") o.views.cap_prob = p.doubleIn(0.0, 1.0);
+    else if (a == "--pitched-prob") o.views.pitched_prob = p.doubleIn(0.0, 1.0);
+    else if (a == "--distance-margin") o.views.distance_margin = p.doubleIn(0.0, 10.0);
+    else if (a == "--stretch-variants") o.stretch_variants = p.intIn(1, 64);
+    else if (a == "--stretch-max") o.stretch_max = p.doubleIn(1.0, 4.0);
+    else if (a == "--noise-max") o.noise_max = p.doubleIn(0.0, 0.1);
+    else if (a == "--noise-quadratic-max") o.noise_quadratic_max = p.doubleIn(0.0, 0.1);
+    else if (a == "--dropout-max") o.dropout_max = p.doubleIn(0.0, 0.9);
+    else if (a == "--occluder-prob") o.occluder_prob = p.doubleIn(0.0, 1.0);
+    else if (a == "--voxel-ratio") o.voxel_ratio = p.doubleIn(1e-4, 0.2);
+    else if (a == "--val-fraction") o.val_fraction = p.doubleIn(0.0, 0.99);
+    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(p.intIn(0, 2000000000));
+    else if (a == "--image-width") o.image_width = p.intIn(8, 8192);
+    else if (a == "--image-height") o.image_height = p.intIn(8, 8192);
+    else if (a == "--hfov-deg") o.hfov_deg = p.doubleIn(1.0, 179.0);
+    else if (a == "--shard-size") o.shard_size = p.intIn(1, 10000000);
+    else if (a == "--threads") o.threads = p.intIn(0, 1024);
+    else p.unknown();
   }
-  if (o.manifests.empty()) throw UsageError("at least one --manifest FILE is required");
-  if (o.out.empty()) throw UsageError("--out DIR is required");
-  if (o.views_max < o.views_min) throw UsageError("--views-max must be >= --views-min");
-  if (!(o.val_fraction >= 0.0 && o.val_fraction < 1.0)) throw UsageError("--val-fraction: expected a value in [0, 1)");
-  if (!(o.noise_stddev >= 0.0 && o.noise_stddev <= 0.1)) throw UsageError("--noise-stddev: expected a value in [0, 0.1]");
-  if (!(o.distance_margin >= 0.0 && o.distance_margin <= 10.0)) throw UsageError("--distance-margin: expected a value in [0, 10]");
-  if (!(o.independent_prob >= 0.0 && o.independent_prob <= 1.0)) throw UsageError("--independent-prob: expected a value in [0, 1]");
-  if (!(o.hfov_deg > 1.0 && o.hfov_deg < 179.0)) throw UsageError("--hfov-deg: expected a value in (1, 179)");
+  if (o.manifests.empty()) p.fail("at least one --manifest FILE is required");
+  if (o.out.empty()) p.fail("--out DIR is required");
+  if (o.views.views_max < o.views.views_min) p.fail("--views-max must be >= --views-min");
   if (o.threads == 0) o.threads = std::max(1u, std::thread::hardware_concurrency());
   return o;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Deterministic random numbers: std::mt19937_64 output is fully specified by the standard; the
-// distributions are our own so the data does not depend on the standard library.
-// ---------------------------------------------------------------------------------------------
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return splitmix(a ^ splitmix(b + 0x632be59bd9b4e019ULL)); }
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
-struct Rng {
-  std::mt19937_64 eng;
-  explicit Rng(std::uint64_t seed) : eng(seed) {}
-  double uniform() { return static_cast<double>(eng() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int integer(int lo, int hi) { return lo + static_cast<int>(eng() % static_cast<std::uint64_t>(hi - lo + 1)); }
-  double normal() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-  }
-};
-
-// ---------------------------------------------------------------------------------------------
-// Manifests
-// ---------------------------------------------------------------------------------------------
-struct ObjectEntry {
-  std::string id;
-  std::string cls;
-  std::string file;      // resolved path
-  std::string file_rel;  // as written in the manifest
-  std::string up_axis = "z";
-  std::vector<std::string> drop_objects;
-  std::string manifest;
-  std::string split;
-};
-
-std::vector<std::string> stringList(const YAML::Node& n, const std::string& where) {
-  if (!n || n.IsNull()) return {};
-  if (!n.IsSequence()) throw InputError(where, "expected a list of strings");
-  std::vector<std::string> out;
-  for (const auto& x : n) {
-    if (!x.IsScalar()) throw InputError(where, "expected a list of strings");
-    out.push_back(x.as<std::string>());
-  }
-  return out;
-}
-
-std::string scalar(const YAML::Node& n, const std::string& where) {
-  if (!n.IsScalar()) throw InputError(where, "expected a string");
-  return n.as<std::string>();
-}
-
-std::vector<ObjectEntry> readManifest(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, "manifest does not exist");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, std::string("not valid YAML: ") + e.what());
-  }
-  const std::string base = fs::absolute(path).parent_path().string();
-  YAML::Node list;
-  std::vector<std::string> common_drop;
-  if (root.IsSequence()) {
-    list = root;
-  } else if (root.IsMap()) {
-    if (!root["objects"]) throw InputError(path, "expected a top-level list or an 'objects:' list");
-    list = root["objects"];
-    common_drop = stringList(root["drop_objects"], path + ":drop_objects");
-  } else {
-    throw InputError(path, "expected a top-level list or an 'objects:' list");
-  }
-  if (!list.IsSequence()) throw InputError(path + ":objects", "expected a list of objects");
-  std::vector<ObjectEntry> out;
-  static const std::set<std::string> kAxes = {"x", "y", "z", "-x", "-y", "-z"};
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node e = list[i];
-    const std::string where = path + ":objects[" + std::to_string(i) + "]";
-    if (!e.IsMap()) throw InputError(where, "expected a map with file and class");
-    if (!e["file"]) throw InputError(where + ":file", "required key is missing");
-    if (!e["class"]) throw InputError(where + ":class", "required key is missing");
-    ObjectEntry o;
-    o.file_rel = scalar(e["file"], where + ":file");
-    o.file = fs::path(o.file_rel).is_absolute() ? o.file_rel : (fs::path(base) / o.file_rel).lexically_normal().string();
-    o.cls = scalar(e["class"], where + ":class");
-    if (e["up_axis"]) o.up_axis = scalar(e["up_axis"], where + ":up_axis");
-    if (!kAxes.count(o.up_axis)) throw InputError(where + ":up_axis", "expected one of x, y, z, -x, -y, -z, got '" + o.up_axis + "'");
-    o.drop_objects = common_drop;
-    for (auto& d : stringList(e["drop_objects"], where + ":drop_objects")) o.drop_objects.push_back(d);
-    o.id = e["id"] ? scalar(e["id"], where + ":id") : fs::path(o.file_rel).stem().string();
-    if (o.id.empty() || o.cls.empty()) throw InputError(where, "id and class must not be empty");
-    if (o.id.find_first_of(",\"\n") != std::string::npos || o.cls.find_first_of(",\"\n") != std::string::npos)
-      throw InputError(where, "id and class must not contain commas, quotes or newlines (CSV output)");
-    o.manifest = path;
-    out.push_back(o);
-  }
-  return out;
-}
-
-// Train/val split by object: per class, objects are ranked by a hash of (seed, id); the lowest
-// round(val_fraction * n) are val, at least one when the class has >= 3 objects (and val_fraction
-// > 0), never all of them. Independent of manifest order and of other classes.
-void assignSplits(std::vector<ObjectEntry>* objects, double val_fraction, std::uint64_t seed) {
-  std::map<std::string, std::vector<std::size_t>> by_class;
-  for (std::size_t i = 0; i < objects->size(); ++i) by_class[(*objects)[i].cls].push_back(i);
-  for (auto& kv : by_class) {
-    auto& idx = kv.second;
-    std::vector<std::pair<std::uint64_t, std::size_t>> ranked;
-    for (auto i : idx) ranked.push_back({mix(seed, fnv1a((*objects)[i].id)), i});
-    std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first < b.first : (*objects)[a.second].id < (*objects)[b.second].id;
-    });
-    const int n = static_cast<int>(idx.size());
-    int n_val = static_cast<int>(std::lround(val_fraction * n));
-    if (val_fraction > 0.0 && n >= 3) n_val = std::max(n_val, 1);
-    if (n >= 2) n_val = std::min(n_val, n - 1);
-    else n_val = 0;
-    for (int k = 0; k < n; ++k) (*objects)[ranked[k].second].split = k < n_val ? "val" : "train";
-  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -301,20 +129,18 @@ void assignSplits(std::vector<ObjectEntry>* objects, double val_fraction, std::u
 struct Sample {
   std::vector<float> partial;  // N * 3, normalised
   std::vector<float> gt;       // M * 3, normalised with the partial's normalisation
-  int num_views = 0;
-  int raw_points = 0;
-  int sample_in_object = 0;
+  int num_views = 0, raw_points = 0, sample_in_object = 0, variant = 0;
+  std::string pattern;
   Normalization norm;
   double yaw = 0.0;
+  Eigen::Vector3d stretch = Eigen::Vector3d::Ones();
 };
 
 struct ObjectResult {
   bool ok = false;
   std::string error;
-  std::size_t triangles = 0;
-  std::size_t gt_pool = 0;
-  int skipped = 0;
-  int tries = 0;
+  std::size_t triangles = 0, gt_pool = 0;
+  int skipped = 0, tries = 0;
   std::vector<Sample> samples;
 };
 
@@ -325,94 +151,91 @@ std::vector<float> flatten(const PointCloud& c) {
   return v;
 }
 
-// One simulated team capture: fused object-only cloud in the world frame.
-PointCloud simulateViews(const Scene& scene, const CameraModel& camera, const Options& opt, Rng& rng, int num_views) {
-  const Eigen::AlignedBox3f& b = scene.targetBounds();
-  const double size = scene.targetSize();
-  const Eigen::Vector3d centre = b.center().cast<double>();
-  // Stand-off from the 3-D half-diagonal (like the planner's d_max): a horizontal rule puts the
-  // cameras so close to tall, thin objects that they see only a band of them.
-  const double half_diag = 0.5 * b.sizes().cast<double>().norm();
-  const bool independent = rng.uniform() < opt.independent_prob;
-  const double base = rng.uniform(-M_PI, M_PI);
-  Transform T_base_camera = Transform::Identity();
-  T_base_camera.linear() = opticalToBodyRotation();
-  SegmentationConfig seg;
-  seg.use_labels = true;
-  VoxelCloud fused(0.005 * size);
-  const float noise = static_cast<float>(opt.noise_stddev * size);
-  DepthImage depth;
-  LabelImage labels;
-  for (int v = 0; v < num_views; ++v) {
-    const double az = independent ? rng.uniform(-M_PI, M_PI) : base + rng.uniform(-M_PI / 3.0, M_PI / 3.0);
-    const double dist = rng.uniform(1.2, 2.0) * half_diag + opt.distance_margin * size;
-    Eigen::Vector3d p = centre + dist * Eigen::Vector3d(std::cos(az), std::sin(az), 0.0);
-    p.z() = rng.uniform(b.min().z(), b.max().z());
-    const Transform T_world_camera = poseFromXYZYaw(p, yawFacing(p, centre)) * T_base_camera;
-    scene.rayCaster().render(camera, T_world_camera, &depth, &labels, 1);
-    if (noise > 0.f)
-      for (auto& z : depth.data)
-        if (std::isfinite(z)) z += static_cast<float>(noise * rng.normal());
-    fused.insert(segmentDepth(camera, depth, &labels, T_world_camera, seg).object_points);
-  }
-  return fused.points();
+std::unique_ptr<Scene> placeObject(const ManifestObject& obj, const Eigen::Vector3d& stretch, const Options& opt,
+                                   std::uint64_t seed) {
+  SceneConfig sc;
+  sc.target.mesh = obj.file;
+  sc.target.placement.up_axis = obj.up_axis;
+  sc.target.placement.stretch = stretch;
+  sc.target.placement.size = 1.0;
+  sc.target.placement.anchor = "bottom_center";
+  sc.target.load.drop_objects = obj.drop_objects;
+  sc.ground_plane.enabled = false;
+  sc.ground_truth.samples = 4 * opt.gt_points;
+  sc.ground_truth.exterior_only = true;
+  auto scene = std::make_unique<Scene>(sc, seed);
+  if (scene->groundTruth().empty()) throw InputError(obj.file, "no exterior ground-truth samples");
+  return scene;
 }
 
-ObjectResult processObject(const ObjectEntry& obj, std::size_t index, const Options& opt) {
+ObjectResult processObject(const ManifestObject& obj, std::size_t index, const Options& opt) {
   ObjectResult res;
   const std::uint64_t obj_seed = mix(opt.seed, 0x0b1ec7ULL + index);
-  std::unique_ptr<Scene> scene;
-  try {
-    SceneConfig sc;
-    sc.target.mesh = obj.file;
-    sc.target.placement.up_axis = obj.up_axis;
-    sc.target.placement.size = 1.0;
-    sc.target.placement.anchor = "bottom_center";
-    sc.target.load.drop_objects = obj.drop_objects;
-    sc.ground_plane.enabled = false;
-    sc.ground_truth.samples = 4 * opt.gt_points;
-    sc.ground_truth.exterior_only = true;
-    scene.reset(new Scene(sc, obj_seed));
-    if (scene->groundTruth().empty()) throw InputError(obj.file, "no exterior ground-truth samples");
-  } catch (const std::exception& e) {
-    res.error = e.what();
-    return res;
-  }
-  res.triangles = scene->target().triangles.size();
-  res.gt_pool = scene->groundTruth().size();
   const CameraModel camera =
-      CameraModel::fromHorizontalFov(opt.image_width, opt.image_height, opt.hfov_deg * M_PI / 180.0, 0.05, 100.0);
-
-  for (int s = 0; s < opt.samples_per_object; ++s) {
-    Rng rng(mix(obj_seed, static_cast<std::uint64_t>(s)));
-    PointCloud partial;
-    int num_views = 0;
-    for (int t = 0; t < opt.max_tries; ++t) {
-      ++res.tries;
-      num_views = rng.integer(opt.views_min, opt.views_max);
-      partial = simulateViews(*scene, camera, opt, rng, num_views);
-      if (static_cast<int>(partial.size()) >= opt.min_partial_points) break;
+      CameraModel::fromHorizontalFov(opt.image_width, opt.image_height, opt.hfov_deg * M_PI / 180.0, 0.01, 100.0);
+  for (int variant = 0; variant < opt.stretch_variants; ++variant) {
+    Rng vr(mix(obj_seed, 0x57e7c4ULL + variant));
+    Eigen::Vector3d stretch = Eigen::Vector3d::Ones();
+    if (variant > 0)
+      for (int k = 0; k < 3; ++k) stretch[k] = std::exp(vr.uniform(-1.0, 1.0) * std::log(opt.stretch_max));
+    std::unique_ptr<Scene> scene;
+    try {
+      scene = placeObject(obj, stretch, opt, mix(obj_seed, variant));
+    } catch (const std::exception& e) {
+      if (variant == 0) {
+        res.error = e.what();
+        return res;
+      }
+      continue;  // a stretched copy that fails (e.g. degenerate) loses only its samples
     }
-    if (static_cast<int>(partial.size()) < opt.min_partial_points) {
-      ++res.skipped;
-      continue;
+    if (variant == 0) res.triangles = scene->target().triangles.size(), res.gt_pool = scene->groundTruth().size();
+    const double size = scene->targetSize();
+    // Samples of this variant: an even share of samples_per_object.
+    const int first = variant * opt.samples_per_object / opt.stretch_variants;
+    const int last = (variant + 1) * opt.samples_per_object / opt.stretch_variants;
+    for (int s = first; s < last; ++s) {
+      Rng rng(mix(obj_seed, static_cast<std::uint64_t>(s)));
+      DepthFaults faults;
+      faults.noise_stddev = rng.uniform(0.0, opt.noise_max);
+      faults.noise_quadratic = rng.uniform(0.0, opt.noise_quadratic_max);
+      faults.dropout = rng.uniform(0.0, opt.dropout_max);
+      faults.occluder_prob = opt.occluder_prob;
+      PointCloud partial;
+      std::string pattern;
+      int num_views = 0;
+      for (int t = 0; t < opt.max_tries; ++t) {
+        ++res.tries;
+        const std::vector<Transform> cams = sampleTrainingViews(scene->targetBounds(), opt.views, rng, &pattern);
+        num_views = static_cast<int>(cams.size());
+        VoxelCloud fused(opt.voxel_ratio * size);
+        for (const auto& f : observeViews(*scene, camera, cams, faults, size, rng)) fused.insert(f.object_points);
+        partial = fused.points();
+        if (static_cast<int>(partial.size()) >= opt.min_partial_points) break;
+      }
+      if (static_cast<int>(partial.size()) < opt.min_partial_points) {
+        ++res.skipped;
+        continue;
+      }
+      // Yaw-only augmentation about the vertical axis through the origin (the object's bottom centre).
+      const double yaw = rng.uniform(-M_PI, M_PI);
+      const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();
+      const std::uint64_t fps_partial_seed = rng.eng(), fps_gt_seed = rng.eng();
+      PointCloud gt = farthestPointSample(scene->groundTruth(), opt.gt_points, fps_gt_seed);
+      for (auto& p : partial) p = R * p;
+      for (auto& p : gt) p = R * p;
+      Sample out;
+      out.norm = computeNormalization(partial);
+      out.partial = flatten(farthestPointSample(normalize(partial, out.norm), opt.input_points, fps_partial_seed));
+      out.gt = flatten(normalize(gt, out.norm));
+      out.num_views = num_views;
+      out.pattern = pattern;
+      out.raw_points = static_cast<int>(partial.size());
+      out.sample_in_object = s;
+      out.variant = variant;
+      out.yaw = yaw;
+      out.stretch = stretch;
+      res.samples.push_back(std::move(out));
     }
-    // Yaw-only augmentation about the vertical axis through the origin (the object's bottom centre).
-    const double yaw = rng.uniform(-M_PI, M_PI);
-    const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();
-    const std::uint64_t fps_partial_seed = rng.eng(), fps_gt_seed = rng.eng();
-    PointCloud gt = farthestPointSample(scene->groundTruth(), opt.gt_points, fps_gt_seed);
-    for (auto& p : partial) p = R * p;
-    for (auto& p : gt) p = R * p;
-    Sample out;
-    out.norm = computeNormalization(partial);
-    out.partial = flatten(farthestPointSample(normalize(partial, out.norm), opt.input_points, fps_partial_seed));
-    out.gt = flatten(normalize(gt, out.norm));
-    out.num_views = num_views;
-    out.raw_points = static_cast<int>(partial.size());
-    out.sample_in_object = s;
-    out.yaw = yaw;
-    res.samples.push_back(std::move(out));
   }
   res.ok = true;
   return res;
@@ -421,17 +244,22 @@ ObjectResult processObject(const ObjectEntry& obj, std::size_t index, const Opti
 // ---------------------------------------------------------------------------------------------
 // Output
 // ---------------------------------------------------------------------------------------------
+const char* kMetaHeader =
+    "row,sample,object_id,class,source,variant,sample_in_object,num_views,pattern,raw_partial_points,centre_x,"
+    "centre_y,centre_z,scale,yaw_rad,stretch_x,stretch_y,stretch_z\n";
+
 class ShardWriter {
  public:
   ShardWriter(std::string dir, std::string split, const Options& opt) : dir_(std::move(dir)), split_(std::move(split)), opt_(opt) {}
 
-  void add(const Sample& s, const ObjectEntry& obj) {
+  void add(const Sample& s, const ManifestObject& obj) {
     partial_.insert(partial_.end(), s.partial.begin(), s.partial.end());
     gt_.insert(gt_.end(), s.gt.begin(), s.gt.end());
-    char line[512];
-    std::snprintf(line, sizeof(line), "%d,%lld,%s,%s,%d,%d,%d,%.7g,%.7g,%.7g,%.7g,%.7g\n", count_, total_, obj.id.c_str(),
-                  obj.cls.c_str(), s.sample_in_object, s.num_views, s.raw_points, s.norm.centre.x(), s.norm.centre.y(),
-                  s.norm.centre.z(), s.norm.scale, s.yaw);
+    char line[768];
+    std::snprintf(line, sizeof(line), "%d,%lld,%s,%s,%s,%d,%d,%d,%s,%d,%.7g,%.7g,%.7g,%.7g,%.7g,%.5g,%.5g,%.5g\n", count_,
+                  total_, obj.id.c_str(), obj.cls.c_str(), obj.source.c_str(), s.variant, s.sample_in_object, s.num_views,
+                  s.pattern.c_str(), s.raw_points, s.norm.centre.x(), s.norm.centre.y(), s.norm.centre.z(), s.norm.scale,
+                  s.yaw, s.stretch.x(), s.stretch.y(), s.stretch.z());
     meta_ += line;
     ++count_;
     ++total_;
@@ -447,8 +275,7 @@ class ShardWriter {
     writeNpyFloat32(base + "_partial.npy", partial_, {S, static_cast<std::size_t>(opt_.input_points), 3});
     writeNpyFloat32(base + "_gt.npy", gt_, {S, static_cast<std::size_t>(opt_.gt_points), 3});
     std::ofstream m(base + "_meta.csv");
-    m << "row,sample,object_id,class,sample_in_object,num_views,raw_partial_points,centre_x,centre_y,centre_z,scale,yaw_rad\n"
-      << meta_;
+    m << kMetaHeader << meta_;
     if (!m) throw InputError(base + "_meta.csv", "write failed");
     files_.push_back(std::string(stem));
     partial_.clear();
@@ -466,8 +293,7 @@ class ShardWriter {
   const Options& opt_;
   std::vector<float> partial_, gt_;
   std::string meta_;
-  int count_ = 0;
-  int shard_ = 0;
+  int count_ = 0, shard_ = 0;
   long long total_ = 0;
   std::vector<std::string> files_;
 };
@@ -477,6 +303,48 @@ void removeOldShards(const std::string& dir) {
   static const std::regex shard(R"((train|val)_\d{3,}_(partial\.npy|gt\.npy|meta\.csv))");
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && std::regex_match(e.path().filename().string(), shard)) fs::remove(e.path());
+}
+
+void writeSummary(const Options& opt, int argc, char** argv, const std::vector<ManifestObject>& objects,
+                  const std::vector<ObjectResult>& info, const ShardWriter& train, const ShardWriter& val,
+                  long long skipped, long long tries, int threads, double elapsed) {
+  std::ofstream f(opt.out + "/objects.csv");
+  f << "object_id,class,source,file,split,triangles,status,samples,skipped_samples,gt_pool_points\n";
+  int ok = 0;
+  std::string failures;
+  std::map<std::string, std::pair<int, int>> per_class;  // train, val objects (ok only)
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const auto& o = objects[i];
+    const auto& d = info[i];
+    f << o.id << ',' << o.cls << ',' << o.source << ',' << o.file << ',' << o.split << ',' << d.triangles << ','
+      << (d.ok ? "ok" : "failed") << ',' << d.samples.size() << ',' << d.skipped << ',' << d.gt_pool << '\n';
+    if (d.ok) {
+      ++ok;
+      (o.split == "val" ? per_class[o.cls].second : per_class[o.cls].first)++;
+    } else {
+      failures += "  " + o.id + " (" + o.file + "): " + d.error + "\n";
+    }
+  }
+  std::ofstream s(opt.out + "/summary.txt");
+  s << "mapnbv_make_completion_data summary\ncommand:";
+  for (int i = 0; i < argc; ++i) s << ' ' << argv[i];
+  s << "\nseed: " << opt.seed << "\nobjects: " << objects.size() << " (ok " << ok << ", failed " << objects.size() - ok
+    << ")\nobjects per class (train/val):";
+  for (const auto& kv : per_class) s << ' ' << kv.first << '=' << kv.second.first << '/' << kv.second.second;
+  s << "\nsamples: train " << train.total() << ", val " << val.total() << ", skipped " << skipped << " (partial < "
+    << opt.min_partial_points << " points after " << opt.max_tries << " view draws)\nview draws: " << tries
+    << "\nshards: train";
+  for (const auto& x : train.shards()) s << ' ' << x;
+  s << "; val";
+  for (const auto& x : val.shards()) s << ' ' << x;
+  s << "\ninput_points: " << opt.input_points << "\ngt_points: " << opt.gt_points << "\nviews: " << opt.views.views_min
+    << ".." << opt.views.views_max << "\nimage: " << opt.image_width << "x" << opt.image_height << " hfov " << opt.hfov_deg
+    << " deg\nstretch: " << opt.stretch_variants << " variants, factors in [1/" << opt.stretch_max << ", " << opt.stretch_max
+    << "]\nfaults: noise <= " << opt.noise_max << " + " << opt.noise_quadratic_max << " (range/size)^2, dropout <= "
+    << opt.dropout_max << ", occluders p " << opt.occluder_prob << "\nvoxel_ratio: " << opt.voxel_ratio
+    << "\nval_fraction: " << opt.val_fraction << "\nthreads: " << threads << "\nelapsed_s: " << elapsed
+    << "\nsamples_per_s: " << (elapsed > 0 ? (train.total() + val.total()) / elapsed : 0.0) << "\n";
+  if (!failures.empty()) s << "failed objects:\n" << failures;
 }
 
 std::string fmtTime(double s) {
@@ -489,15 +357,8 @@ std::string fmtTime(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options opt;
-  try {
-    opt = parseArgs(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mapnbv_make_completion_data: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
-
-  std::vector<ObjectEntry> objects;
+  const Options opt = parseArgs(argc, argv);
+  std::vector<ManifestObject> objects;
   try {
     for (const auto& m : opt.manifests) {
       auto entries = readManifest(m);
@@ -507,24 +368,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mapnbv_make_completion_data: bad manifest: %s\n", e.what());
     return 2;
   }
-  {
-    std::map<std::string, std::string> seen;
-    for (const auto& o : objects) {
-      auto it = seen.find(o.id);
-      if (it != seen.end()) {
-        std::fprintf(stderr, "mapnbv_make_completion_data: object id '%s' appears twice (%s and %s); give entries unique 'id:'s\n",
-                     o.id.c_str(), it->second.c_str(), o.manifest.c_str());
-        return 2;
-      }
-      seen[o.id] = o.manifest;
+  std::map<std::string, std::string> seen;
+  for (const auto& o : objects) {
+    if (seen.count(o.id)) {
+      std::fprintf(stderr, "mapnbv_make_completion_data: object id '%s' appears twice (%s and %s); give entries unique 'id:'s\n",
+                   o.id.c_str(), seen[o.id].c_str(), o.manifest.c_str());
+      return 2;
     }
+    seen[o.id] = o.manifest;
   }
   if (objects.empty()) {
     std::fprintf(stderr, "mapnbv_make_completion_data: the manifests list no objects\n");
     return 2;
   }
   assignSplits(&objects, opt.val_fraction, opt.seed);
-
   try {
     fs::create_directories(opt.out);
     removeOldShards(opt.out);
@@ -532,7 +389,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mapnbv_make_completion_data: --out %s: %s\n", opt.out.c_str(), e.what());
     return 2;
   }
-
   const std::size_t n_obj = objects.size();
   const int n_threads = static_cast<int>(std::min<std::size_t>(opt.threads, n_obj));
   std::fprintf(stderr, "mapnbv_make_completion_data: %zu objects, %d samples each, %d threads -> %s\n", n_obj,
@@ -557,11 +413,11 @@ int main(int argc, char** argv) {
           if (next >= n_obj) return;
           i = next++;
         }
-        std::unique_ptr<ObjectResult> r(new ObjectResult);
+        auto r = std::make_unique<ObjectResult>();
         try {
           *r = processObject(objects[i], i, opt);
         } catch (const std::exception& e) {  // never lose the run to one object
-          r.reset(new ObjectResult);
+          r = std::make_unique<ObjectResult>();
           r->error = e.what();
         }
         {
@@ -574,43 +430,33 @@ int main(int argc, char** argv) {
   }
 
   ShardWriter train(opt.out, "train", opt), val(opt.out, "val", opt);
-  std::vector<ObjectResult> done_info(n_obj);
+  std::vector<ObjectResult> info(n_obj);  // samples dropped after writing: only counts kept
   const auto t0 = std::chrono::steady_clock::now();
-  int ok_objects = 0, failed = 0;
-  long long skipped = 0, total_tries = 0;
-  std::string failures;
-  bool write_error = false;
-  std::string write_error_msg;
-  for (std::size_t i = 0; i < n_obj; ++i) {
+  long long skipped = 0, tries = 0;
+  std::string write_error;
+  for (std::size_t i = 0; i < n_obj && write_error.empty(); ++i) {
     std::unique_ptr<ObjectResult> r;
     {
       std::unique_lock<std::mutex> lock(mu);
       cv.wait(lock, [&] { return results[i] != nullptr; });
       r = std::move(results[i]);
     }
-    const ObjectEntry& o = objects[i];
+    const ManifestObject& o = objects[i];
     if (r->ok) {
-      ++ok_objects;
       skipped += r->skipped;
-      total_tries += r->tries;
+      tries += r->tries;
       try {
         for (const auto& s : r->samples) (o.split == "val" ? val : train).add(s, o);
       } catch (const InputError& e) {
-        write_error = true;
-        write_error_msg = e.what();
+        write_error = e.what();
       }
     } else {
-      ++failed;
-      failures += "  " + o.id + " (" + o.file + "): " + r->error + "\n";
       std::fprintf(stderr, "mapnbv_make_completion_data: skipping object %s: %s\n", o.id.c_str(), r->error.c_str());
     }
-    done_info[i].ok = r->ok;
-    done_info[i].error = r->error;
-    done_info[i].triangles = r->triangles;
-    done_info[i].gt_pool = r->gt_pool;
-    done_info[i].skipped = r->skipped;
-    done_info[i].tries = static_cast<int>(r->samples.size());  // reused: samples written
-    r.reset();
+    const std::size_t n_samples = r->samples.size();
+    r->samples.clear();
+    r->samples.resize(n_samples);  // keep the count for objects.csv, not the data
+    info[i] = std::move(*r);
     {
       std::lock_guard<std::mutex> lock(mu);
       written = i + 1;
@@ -618,15 +464,13 @@ int main(int argc, char** argv) {
     cv.notify_all();
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const long long total = train.total() + val.total();
-    char what[64];
-    if (done_info[i].ok) std::snprintf(what, sizeof(what), "%3d samples (%d skipped)", done_info[i].tries, done_info[i].skipped);
-    else std::snprintf(what, sizeof(what), "FAILED (see above)");
-    std::fprintf(stderr, "[%zu/%zu] %-28s %-10s %-5s %s | %lld samples, %.1f samples/s, elapsed %s, ETA %s\n",
-                 i + 1, n_obj, o.id.c_str(), o.cls.c_str(), o.split.c_str(), what, total,
-                 el > 0 ? total / el : 0.0, fmtTime(el).c_str(), fmtTime(el / (i + 1) * (n_obj - i - 1)).c_str());
-    if (write_error) break;
+    std::fprintf(stderr, "[%zu/%zu] %-28s %-10s %-5s %s | %lld samples, %.1f samples/s, elapsed %s, ETA %s\n", i + 1, n_obj,
+                 o.id.c_str(), o.cls.c_str(), o.split.c_str(),
+                 info[i].ok ? (std::to_string(n_samples) + " samples (" + std::to_string(info[i].skipped) + " skipped)").c_str()
+                            : "FAILED (see above)",
+                 total, el > 0 ? total / el : 0.0, fmtTime(el).c_str(), fmtTime(el / (i + 1) * (n_obj - i - 1)).c_str());
   }
-  if (write_error) {
+  if (!write_error.empty()) {
     {
       std::lock_guard<std::mutex> lock(mu);
       next = n_obj;  // stop workers
@@ -634,11 +478,8 @@ int main(int argc, char** argv) {
     cv.notify_all();
   }
   for (auto& w : workers) w.join();
-  if (write_error) {
-    std::fprintf(stderr, "mapnbv_make_completion_data: %s\n", write_error_msg.c_str());
-    return 1;
-  }
   try {
+    if (!write_error.empty()) throw InputError(opt.out, write_error);
     train.flush();
     val.flush();
   } catch (const InputError& e) {
@@ -646,48 +487,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  {
-    std::ofstream f(opt.out + "/objects.csv");
-    f << "object_id,class,file,split,triangles,status,samples,skipped_samples,gt_pool_points\n";
-    for (std::size_t i = 0; i < n_obj; ++i) {
-      const auto& o = objects[i];
-      const auto& d = done_info[i];
-      f << o.id << ',' << o.cls << ',' << o.file << ',' << o.split << ',' << d.triangles << ','
-        << (d.ok ? "ok" : "failed") << ',' << d.tries << ',' << d.skipped << ',' << d.gt_pool << '\n';
-    }
-  }
-  {
-    std::ofstream f(opt.out + "/summary.txt");
-    f << "mapnbv_make_completion_data summary\ncommand:";
-    for (int i = 0; i < argc; ++i) f << ' ' << argv[i];
-    f << "\nseed: " << opt.seed << "\nmanifests:";
-    for (const auto& m : opt.manifests) f << ' ' << m;
-    f << "\nobjects: " << n_obj << " (ok " << ok_objects << ", failed " << failed << ")\n";
-    std::map<std::string, std::pair<int, int>> per_class;  // train, val objects (ok only)
-    for (std::size_t i = 0; i < n_obj; ++i)
-      if (done_info[i].ok) (objects[i].split == "val" ? per_class[objects[i].cls].second : per_class[objects[i].cls].first)++;
-    f << "objects per class (train/val):";
-    for (const auto& kv : per_class) f << ' ' << kv.first << '=' << kv.second.first << '/' << kv.second.second;
-    f << "\nsamples: train " << train.total() << ", val " << val.total() << ", skipped " << skipped
-      << " (partial < " << opt.min_partial_points << " points after " << opt.max_tries << " view draws)\n";
-    f << "view draws: " << total_tries << "\n";
-    f << "shards: train";
-    for (const auto& s : train.shards()) f << ' ' << s;
-    f << "; val";
-    for (const auto& s : val.shards()) f << ' ' << s;
-    f << "\ninput_points: " << opt.input_points << "\ngt_points: " << opt.gt_points << "\nviews: " << opt.views_min << ".."
-      << opt.views_max << "\nimage: " << opt.image_width << "x" << opt.image_height << " hfov " << opt.hfov_deg
-      << " deg\nnoise_stddev: " << opt.noise_stddev << " x object size\ndistance_margin: " << opt.distance_margin
-      << " x object size\nindependent_prob: " << opt.independent_prob << "\nval_fraction: " << opt.val_fraction
-      << "\nthreads: " << n_threads << "\nelapsed_s: " << elapsed << "\nsamples_per_s: "
-      << (elapsed > 0 ? (train.total() + val.total()) / elapsed : 0.0) << "\n";
-    if (failed) f << "failed objects:\n" << failures;
-  }
+  writeSummary(opt, argc, argv, objects, info, train, val, skipped, tries, n_threads, elapsed);
+  const int ok = static_cast<int>(std::count_if(info.begin(), info.end(), [](const ObjectResult& r) { return r.ok; }));
   std::fprintf(stderr, "mapnbv_make_completion_data: %d/%zu objects ok, %lld train + %lld val samples (%lld skipped) in %s (%.1f samples/s)\n",
-               ok_objects, n_obj, train.total(), val.total(), skipped, fmtTime(elapsed).c_str(),
+               ok, n_obj, train.total(), val.total(), skipped, fmtTime(elapsed).c_str(),
                elapsed > 0 ? (train.total() + val.total()) / elapsed : 0.0);
-  if (ok_objects == 0) {
+  if (ok == 0) {
     std::fprintf(stderr, "mapnbv_make_completion_data: no object succeeded\n");
     return 1;
   }

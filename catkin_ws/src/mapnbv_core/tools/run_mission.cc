@@ -1,51 +1,53 @@
 // One batch mission without ROS (the same core code as the nodes; mapnbv_evaluate runs many),
 // reading the same YAML files as the ROS launch:
 //   mapnbv_run_mission --scene config/default_scene.yaml [--config-dir config] [--robots 2]
-//       [--seed 1] [--mode fly|teleport] [--comm-range 0] [--predictor network|principal_symmetry|none]
+//       [--seed 1] [--mode fly|teleport] [--comm-range 0] [--predictor network|mirror|principal_symmetry|none]
 //       [--strategy map_nbv|io_ip|centralized_greedy|centralized_optimal|frontier|oracle|random]
 //       [--model models_onnx/completion.onnx] [--out results/batch/metrics.csv] [--trace DIR]
 // Prints a progress line per robot and round and writes one CSV row per robot per round.
 #include <chrono>
 #include <cstdio>
-#include <functional>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/evaluation/mission_runner.h"
 #include "mapnbv/mapping/point_cloud_io.h"
 
 using namespace mapnbv;
 
+namespace {
+const char* kUsage =
+    "usage: mapnbv_run_mission [--scene config/default_scene.yaml] [--config-dir config] [--robots N]\n"
+    "  [--seed S] [--mode fly|teleport] [--comm-range M (0: unlimited)]\n"
+    "  [--predictor network|mirror|principal_symmetry|none] [--model models_onnx/completion.onnx]\n"
+    "  [--strategy map_nbv|io_ip|centralized_greedy|centralized_optimal|frontier|oracle|random]\n"
+    "  [--out results/batch/metrics.csv] [--trace DIR]\n"
+    "One MAP-NBV mission without ROS, from the same YAML files as the ROS launch; prints a line per\n"
+    "robot and round and a progress line per round, writes one CSV row per robot per round.\n";
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy, trace;
   int robots = -1, seed = -1;
   double range = 0.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--scene") scene = next();
-    else if (a == "--config-dir") config_dir = next();
-    else if (a == "--robots") robots = std::atoi(next().c_str());
-    else if (a == "--seed") seed = std::atoi(next().c_str());
-    else if (a == "--mode") mode = next();
-    else if (a == "--comm-range") range = std::atof(next().c_str());
-    else if (a == "--predictor") predictor = next();
-    else if (a == "--strategy") strategy = next();
-    else if (a == "--trace") trace = next();
-    else if (a == "--model") model = next();
-    else if (a == "--out") out = next();
-    else {
-      std::fprintf(stderr, "unknown option %s (see the header of tools/run_mission.cc)\n", a.c_str());
-      return 2;
-    }
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    const std::string& a = p.flag();
+    if (a == "--scene") scene = p.value();
+    else if (a == "--config-dir") config_dir = p.value();
+    else if (a == "--robots") robots = p.intIn(1, 1000);
+    else if (a == "--seed") seed = p.intIn(0, 2000000000);
+    else if (a == "--mode") mode = p.value();
+    else if (a == "--comm-range") range = p.doubleIn(0.0, 1e9);
+    else if (a == "--predictor") predictor = p.value();
+    else if (a == "--strategy") strategy = p.value();
+    else if (a == "--trace") trace = p.value();
+    else if (a == "--model") model = p.value();
+    else if (a == "--out") out = p.value();
+    else p.unknown();
   }
   if (scene.empty()) scene = config_dir + "/default_scene.yaml";
   try {
@@ -74,9 +76,9 @@ int main(int argc, char** argv) {
              "distance_flown,planning_ms,gain,max_gain,view_index,subgraph_size,view_x,view_y,view_z\n";
     }
     const auto records = runner.run([&](const RoundRecord& r) {
-      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %5.0f ms\n",
+      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %5.0f ms%s%s\n",
                   r.round, r.robot, r.status.c_str(), r.robot_points, r.team.points_seen, r.team.coverage, r.team.cd_l2,
-                  r.distance_flown, r.planning_ms);
+                  r.distance_flown, r.planning_ms, r.fallback.empty() ? "" : "  fallback: ", r.fallback.c_str());
       std::fflush(stdout);
       if (csv.is_open())
         csv << r.robot << "," << r.round << "," << r.status << "," << r.robot_points << "," << r.team.points_seen << ","

@@ -16,3 +16,12 @@ float64 path_length          # metres to the chosen view
 float64 planning_ms          # wall milliseconds of the decision
 uint32 candidates
 uint32 paths_planned
+string fallback              # non-empty: decided on the fallback prediction, and why (nbv_planner.h)
+# Wall-clock waits that ran out, counted over the mission so far: on a loaded machine these can
+# change a mission, so they are reported, never silent.
+uint32 timeouts_observation            # own capture not fused within observation_timeout
+uint32 timeouts_neighbour_observations # subgraph captures not all in within neighbour_observation_timeout
+uint32 timeouts_prediction             # no prediction of the fused cloud within prediction_timeout
+uint32 timeouts_claims                 # lower-ID claims skipped after claim_timeout
+uint32 timeouts_barrier                # higher-ID decisions not heard within claim_timeout before moving
+uint32 timeouts_path                   # RRT-Connect queries cut by path_planner.max_time

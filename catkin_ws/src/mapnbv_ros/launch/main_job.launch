@@ -13,11 +13,13 @@
   <arg name="results_dir"/>
   <arg name="rviz" default="false"/>  <!-- true: rviz with a generated team configuration -->
   <arg name="robots" default="true"/>  <!-- false: base station only; robots on their own hosts -->
+  <arg name="lost_timeout" default="0.0"/>  <!-- s of silence before a robot counts as lost (0: neighbour_timeout) -->
   <include file="$(dirname)/sim_team.launch" pass_all_args="true"/>
   <node pkg="mapnbv_ros" type="mission_monitor" name="mission_monitor" output="screen" required="true">
     <rosparam command="load" file="$(arg config_dir)/mission.yaml"/>
     <param name="num_robots" value="$(arg num_robots)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="planner_config" value="$(arg config_dir)/planner.yaml"/>
+    <param name="lost_timeout" value="$(arg lost_timeout)"/>
   </node>
 </launch>

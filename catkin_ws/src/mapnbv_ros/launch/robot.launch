@@ -32,6 +32,7 @@
     <node pkg="nodelet" type="nodelet" name="prediction" args="load mapnbv_ros/Prediction manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/prediction.yaml"/>
       <param name="model_path" value="$(arg model_path)"/>
+      <param name="object_size" value="$(arg object_size)"/>
     </node>
     <node if="$(arg planner)" pkg="nodelet" type="nodelet" name="planner" args="load mapnbv_ros/Planner manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/planner.yaml"/>

@@ -4,7 +4,12 @@
 // no group is cut off: it has stopped answering), and counts bytes per message type. The
 // schedule runs on ~partition_clock: wall (seconds since the relay started: radios fail in real
 // time, and the robots' timeouts are wall time too) or ros (ROS time, simulated in simulation).
-// /relay/faults (latched std_msgs/String) says which partitions are active, on every change. Each robot publishes on /<robot>/outbox/<channel>
+// A partition can also begin and end on what the mission does, whatever the machine's speed
+// (core PartitionSchedule): {start_after: {robot: 2, round: 1}, end_after: {robot: 0, round: 3}
+// | {rounds_apart: 1}, max_duration: s, groups: ...}; the relay then follows the planners'
+// planner_status. /relay/faults (latched std_msgs/String, YAML) says which partitions are
+// active, on every change, and when each began and ended: clock time and the newest round each
+// robot had decided then (a checker classifies decisions by those rounds, not by wall time). Each robot publishes on /<robot>/outbox/<channel>
 // and receives on /<robot>/inbox/<channel>; with real radios the same nodes run with the inbox
 // and outbox remapped onto the radio's topics, no code change.
 // For rviz it publishes /relay/links (latched visualization_msgs/MarkerArray in ~world_frame):
@@ -15,6 +20,7 @@
 #include <mapnbv_msgs/Claim.h>
 #include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/ObservationDigest.h>
+#include <mapnbv_msgs/PlannerStatus.h>
 #include <mapnbv_msgs/RobotState.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -23,6 +29,7 @@
 #include <functional>
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <sstream>
@@ -51,22 +58,46 @@ class CommunicationRelay {
     int seed = 1;
     p.get("seed", &seed);
     p.get("robot_prefix", &prefix_);
+    std::vector<mapnbv::PartitionSpec> specs;
     for (mapnbv::ConfigReader w : p.children("partitions")) {
-      mapnbv::CommunicationPartition cp;
-      w.require("start", &cp.start);
-      w.require("end", &cp.end);
+      mapnbv::PartitionSpec spec;
+      auto trigger = [&](const char* key, mapnbv::RoundTrigger* t) {
+        if (!w.has(key)) return;
+        mapnbv::ConfigReader r = w.child(key);
+        if (r.has("rounds_apart")) {
+          if (std::string(key) != "end_after") r.fail("rounds_apart", "only end_after takes rounds_apart");
+          r.require("rounds_apart", &spec.end_after_rounds_apart);
+          r.checkRange("rounds_apart", spec.end_after_rounds_apart, 1, 1000);
+        } else {
+          r.require("robot", &t->robot);
+          r.require("round", &t->round);
+          r.checkNonNegative("robot", t->robot);
+          r.checkNonNegative("round", t->round);
+        }
+        r.rejectUnknownKeys();
+      };
+      trigger("start_after", &spec.start_after);
+      trigger("end_after", &spec.end_after);
+      const bool event_start = spec.start_after.valid();
+      const bool event_end = spec.end_after.valid() || spec.end_after_rounds_apart > 0;
+      if (event_start == w.has("start")) w.fail("start", "give exactly one of start (s) and start_after");
+      if (event_end == w.has("end")) w.fail("end", "give exactly one of end (s) and end_after");
+      if (!event_start) w.require("start", &spec.partition.start);
+      if (!event_end) w.require("end", &spec.partition.end);
+      w.get("max_duration", &spec.max_duration);
       std::vector<std::vector<double>> groups;
       w.require("groups", &groups);
       w.rejectUnknownKeys();
-      if (!(cp.end > cp.start)) w.fail("end", "expected end > start");
+      if (!event_start && !event_end && !(spec.partition.end > spec.partition.start)) w.fail("end", "expected end > start");
+      w.checkNonNegative("max_duration", spec.max_duration);
       for (const auto& g : groups) {
-        cp.groups.emplace_back();
+        spec.partition.groups.emplace_back();
         for (double id : g) {
           if (id < 0 || id != std::floor(id)) w.fail("groups", "expected lists of robot ids (integers >= 0)");
-          cp.groups.back().push_back(static_cast<int>(id));
+          spec.partition.groups.back().push_back(static_cast<int>(id));
         }
       }
-      partitions_.push_back(cp);
+      specs.push_back(spec);
     }
     p.get("partition_clock", &partition_clock_);
     p.checkOneOf("partition_clock", partition_clock_, {"wall", "ros"});
@@ -82,6 +113,7 @@ class CommunicationRelay {
     p.checkNonNegative("latency", latency_);
     p.checkPositive("stats_period", stats_period_);
     rng_.seed(static_cast<std::uint64_t>(seed));
+    schedule_ = std::make_unique<mapnbv::PartitionSchedule>(specs, num_robots_);
     positions_.assign(num_robots_, Eigen::Vector3d::Zero());
     known_.assign(num_robots_, false);
     links_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("/relay/links", 1, true);
@@ -94,6 +126,17 @@ class CommunicationRelay {
         links_pub_.publish(mapnbv_ros::viz::linkMarkers(positions_, known_, range_, world_frame_, m->header.stamp,
                                                         marker_scale_));
       }));
+      if (schedule_->eventDriven())
+        subs_.push_back(nh_.subscribe<mapnbv_msgs::PlannerStatus>(ns + "/planner_status", 20,
+                                                                  [this, i](const mapnbv_msgs::PlannerStatus::ConstPtr& m) {
+          std::vector<int> sg(m->subgraph.begin(), m->subgraph.end());
+          bool changed;
+          {
+            std::lock_guard<std::mutex> l(mutex_);
+            changed = schedule_->onDecision(i, static_cast<int>(m->round), sg, m->status == "stopped", scheduleTime());
+          }
+          if (changed) publishFaults();
+        }));
       for (const auto& c : channels) {
         if (c == "observations") addChannel<mapnbv_msgs::Observation>(i, c);
         else if (c == "claims") addChannel<mapnbv_msgs::Claim>(i, c);
@@ -109,8 +152,9 @@ class CommunicationRelay {
     faults_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { publishFaults(); });
     timer_ = nh_.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { deliverDue(); });
     stats_timer_ = nh_.createWallTimer(ros::WallDuration(stats_period_), [this](const ros::WallTimerEvent&) { publishStats(); });
-    ROS_INFO("relay: %d robots, range %s, loss %.2f, latency %.3f s, %zu scheduled partitions", num_robots_,
-             range_ > 0 ? (std::to_string(range_) + " m").c_str() : "unlimited", loss_, latency_, partitions_.size());
+    ROS_INFO("relay: %d robots, range %s, loss %.2f, latency %.3f s, %zu scheduled partitions%s", num_robots_,
+             range_ > 0 ? (std::to_string(range_) + " m").c_str() : "unlimited", loss_, latency_, specs.size(),
+             schedule_->eventDriven() ? " (following the planners' rounds)" : "");
   }
 
   ~CommunicationRelay() { publishStats(); }
@@ -144,7 +188,7 @@ class CommunicationRelay {
     std::vector<Eigen::Vector3d> pos = positions_;
     for (int k = 0; k < num_robots_; ++k)
       if (!known_[k]) pos[k] = Eigen::Vector3d::Constant(1e9 * (k + 1));
-    for (const auto& g : mapnbv::communicationSubgraphs(pos, range_, partitions_, scheduleTime())) {
+    for (const auto& g : mapnbv::communicationSubgraphs(pos, range_, schedule_->partitions(), scheduleTime())) {
       if (std::find(g.begin(), g.end(), from) == g.end()) continue;
       s.messages_out_of_range += num_robots_ - static_cast<int>(g.size());
       for (int to : g) {
@@ -167,18 +211,35 @@ class CommunicationRelay {
   void publishFaults() {
     std::lock_guard<std::mutex> l(mutex_);
     const double t = scheduleTime();
+    schedule_->update(t);
+    const auto& parts = schedule_->partitions();
     std::ostringstream y;
     y << "active: [";
     bool first = true;
-    for (size_t k = 0; k < partitions_.size(); ++k)
-      if (partitions_[k].active(t)) y << (first ? "" : ", ") << k, first = false;
+    for (size_t k = 0; k < parts.size(); ++k)
+      if (parts[k].active(t)) y << (first ? "" : ", ") << k, first = false;
     y << "]";
-    if (y.str() == last_faults_) return;
-    last_faults_ = y.str();
+    std::ostringstream detail;  // when each began and ended, and the rounds decided by then
+    auto list = [](const std::vector<int>& v) {
+      std::string s = "[";
+      for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+      return s + "]";
+    };
+    for (size_t k = 0; k < parts.size(); ++k) {
+      const auto& b = schedule_->beganAtRounds(static_cast<int>(k));
+      const auto& e = schedule_->endedAtRounds(static_cast<int>(k));
+      detail << "\n  - {began: " << (b.empty() ? std::string("null") : std::to_string(parts[k].start))
+             << ", ended: " << (e.empty() ? std::string("null") : std::to_string(parts[k].end))
+             << ", began_rounds: " << list(b) << ", ended_rounds: " << list(e) << "}";
+    }
+    const std::string state = y.str() + detail.str();
+    if (state == last_faults_) return;
+    last_faults_ = state;
     std_msgs::String m;
-    m.data = last_faults_ + "\nclock: " + partition_clock_ + "\nt: " + std::to_string(t);
+    m.data = y.str() + "\nclock: " + partition_clock_ + "\nt: " + std::to_string(t) + "\npartitions:" +
+             (parts.empty() ? std::string(" []") : detail.str());
     faults_pub_.publish(m);
-    ROS_INFO("relay: partitions %s at %s time %.2f s", last_faults_.c_str(), partition_clock_.c_str(), t);
+    ROS_INFO("relay: partitions %s at %s time %.2f s", y.str().c_str(), partition_clock_.c_str(), t);
   }
 
   void deliver(const Pending& p) {
@@ -219,7 +280,7 @@ class CommunicationRelay {
   std::mt19937_64 rng_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<bool> known_;
-  std::vector<mapnbv::CommunicationPartition> partitions_;
+  std::unique_ptr<mapnbv::PartitionSchedule> schedule_;
   std::string partition_clock_ = "wall", last_faults_;
   ros::WallTime started_;
   ros::Publisher faults_pub_;

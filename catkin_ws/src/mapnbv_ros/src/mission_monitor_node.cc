@@ -2,6 +2,12 @@
 // do): after every planning round of every robot it scores the team's reconstruction (union of
 // the robots' fused clouds) and writes a row to metrics.csv; when every planner has stopped it
 // writes the final reconstruction, each robot's cloud and summary.md, and exits.
+// A robot whose beacons (its outbox) stop for ~lost_timeout (0: the planners' neighbour_timeout)
+// before it stopped is lost: a row "lost", a line in the report, and the mission ends once the
+// live robots have stopped (a lost robot that beacons again is live again). The planners'
+// wall-clock timeouts (planner_status) go into metrics.csv and the report: a loaded machine
+// cannot change a mission unnoticed.
+#include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/PlannerStatus.h>
 #include <mapnbv_msgs/RobotState.h>
 #include <mapnbv_msgs/TargetInfo.h>
@@ -30,7 +36,17 @@ struct RobotRecord {
   mapnbv_msgs::RobotState state;
   mapnbv::PointCloud fused;
   std::string last_status;
+  mapnbv_msgs::PlannerStatus last;  // newest planner status (its timeout counters)
+  bool heard = false, lost = false;
+  ros::WallTime last_beacon;
+  double lost_at = 0.0;             // wall s since the monitor started
+  int last_round = -1;
 };
+
+std::uint32_t timeouts(const mapnbv_msgs::PlannerStatus& s) {
+  return s.timeouts_observation + s.timeouts_neighbour_observations + s.timeouts_prediction + s.timeouts_claims +
+         s.timeouts_barrier + s.timeouts_path;
+}
 
 class MissionMonitor {
  public:
@@ -41,15 +57,20 @@ class MissionMonitor {
     p.get("voxel_size_ratio", &voxel_ratio_);
     p.get("coverage_threshold_ratio", &coverage_ratio_);
     p.get("mission_timeout", &mission_timeout_);
+    p.get("lost_timeout", &lost_timeout_);
     p.get("robot_prefix", &prefix_);
     p.get("title", &title_);
     std::string planner_config;  // only for max_iterations (the progress line's bound)
     p.get("planner_config", &planner_config);
     p.rejectUnknownKeys();
+    double neighbour_timeout = 3.0;
     if (!planner_config.empty()) {
       mapnbv::ConfigReader planner = mapnbv::ConfigReader::fromFile(planner_config);
       planner.get("max_iterations", &max_iterations_);
+      planner.get("neighbour_timeout", &neighbour_timeout);
     }
+    p.checkNonNegative("lost_timeout", lost_timeout_);
+    if (!(lost_timeout_ > 0.0)) lost_timeout_ = neighbour_timeout;
     p.checkRange("num_robots", num_robots_, 1, 1000);
     p.checkPositive("voxel_size_ratio", voxel_ratio_);
     p.checkPositive("coverage_threshold_ratio", coverage_ratio_);
@@ -59,7 +80,7 @@ class MissionMonitor {
     csv_.open(results_dir_ + "/metrics.csv");
     csv_ << "robot_id,round,status,sim_time,wall_time,robot_points_seen,team_points_seen,cd_l2,cd_mean,"
             "cd_l2_normalized,coverage,distance_flown,team_distance_flown,planning_ms,path_length,gain,max_gain,"
-            "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z\n";
+            "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z,timeouts,fallback\n";
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
@@ -86,6 +107,17 @@ class MissionMonitor {
       subs_.push_back(nh_.subscribe<mapnbv_msgs::PlannerStatus>(ns + "planner_status", 20, [this, i](const mapnbv_msgs::PlannerStatus::ConstPtr& m) {
         onStatus(i, *m);
       }));
+      // What the robot sends, before any radio: silence here means its nodes are gone.
+      subs_.push_back(nh_.subscribe<mapnbv_msgs::Beacon>(ns + "outbox/beacons", 20, [this, i](const mapnbv_msgs::Beacon::ConstPtr&) {
+        std::lock_guard<std::mutex> l(mutex_);
+        RobotRecord& r = robots_[i];
+        r.heard = true;
+        r.last_beacon = ros::WallTime::now();
+        if (r.lost) {
+          r.lost = false;
+          ROS_WARN("mission monitor: robot %d is back after being lost", i);
+        }
+      }));
     }
     start_ = ros::WallTime::now();
   }
@@ -94,10 +126,15 @@ class MissionMonitor {
     while (ros::ok()) {
       {
         std::lock_guard<std::mutex> l(mutex_);
+        markLost();
         bool all = true;
-        for (const auto& r : robots_) all = all && r.last_status == "stopped";
+        int lost = 0;
+        for (const auto& r : robots_) {
+          all = all && (r.last_status == "stopped" || r.lost);
+          lost += r.lost;
+        }
         if (all) {
-          writeFinal("completed");
+          writeFinal(lost ? "completed by the live robots (" + std::to_string(lost) + " lost)" : "completed");
           return 0;
         }
         if ((ros::WallTime::now() - start_).toSec() > mission_timeout_) {
@@ -112,6 +149,23 @@ class MissionMonitor {
   }
 
  private:
+  // A robot that was heard, has not stopped, and has been silent for lost_timeout is lost.
+  void markLost() {
+    const ros::WallTime now = ros::WallTime::now();
+    for (int i = 0; i < num_robots_; ++i) {
+      RobotRecord& r = robots_[i];
+      if (r.lost || !r.heard || r.last_status == "stopped" || (now - r.last_beacon).toSec() <= lost_timeout_) continue;
+      r.lost = true;
+      r.lost_at = (now - start_).toSec();
+      ROS_WARN("mission monitor: robot %d is lost: no beacon for %.1f s (after its round %d); the mission goes on "
+               "without it", i, lost_timeout_, r.last_round);
+      csv_ << i << "," << r.last_round + 1 << ",lost," << r.state.header.stamp.toSec() << "," << r.lost_at
+           << ",,,,,,,,,,,,,,,,,,,,,,\n";
+      csv_.flush();
+      rows_.push_back({i, r.last_round + 1, "lost", last_, 0.0, 0.0});
+    }
+  }
+
   std::uint64_t relayBytesSent() const {
     std::uint64_t total = 0;
     std::istringstream in(relay_stats_);
@@ -127,6 +181,8 @@ class MissionMonitor {
     std::lock_guard<std::mutex> l(mutex_);
     if (ground_truth_.empty() || target_.size <= 0) return;
     robots_[i].last_status = s.status;
+    robots_[i].last = s;
+    if (s.status != "stopped") robots_[i].last_round = static_cast<int>(s.round);
     const double size = target_.size;
     mapnbv::VoxelCloud team(voxel_ratio_ * size);
     double team_distance = 0.0;
@@ -143,7 +199,8 @@ class MissionMonitor {
          << last_.coverage << "," << r.state.distance_flown << "," << team_distance << "," << s.planning_ms << ","
          << s.path_length << "," << s.gain << "," << s.max_gain << "," << s.subgraph.size() << ","
          << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "," << s.view_index << ","
-         << s.view.x << "," << s.view.y << "," << s.view.z << "\n";
+         << s.view.x << "," << s.view.y << "," << s.view.z << "," << timeouts(s) << ","
+         << (s.fallback.empty() ? "" : "yes") << "\n";
     csv_.flush();
     rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
     std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,
@@ -194,11 +251,36 @@ class MissionMonitor {
         << std::setprecision(0) << h.planning_ms << " |\n";
     s << "\nFinal: " << last_.points_seen << " points seen, CD-l2 " << std::setprecision(5) << last_.cd_l2
       << " m^2, mean distance " << last_.cd_mean << " m, coverage " << std::setprecision(3) << last_.coverage << " (within "
-      << last_.coverage_threshold << " m).\n\nRelay traffic:\n\n```\n" << relay_stats_ << "```\n\n"
+      << last_.coverage_threshold << " m).\n\n" << robotsSection() << "Relay traffic:\n\n```\n" << relay_stats_ << "```\n\n"
       << "Files: metrics.csv (one row per robot per round), reconstruction.ply/.pcd (team cloud), robot_<i>_fused.ply, "
       << "ground_truth.ply.\n";
     std::ofstream(results_dir_ + "/summary.md") << s.str();
     std::cout << "\n" << s.str() << "\nResults in " << results_dir_ << std::endl;
+  }
+
+  // Lost robots, and the planners' wall-clock waits that ran out.
+  std::string robotsSection() const {
+    std::ostringstream s;
+    std::uint32_t total = 0;
+    for (int i = 0; i < num_robots_; ++i) {
+      const RobotRecord& r = robots_[i];
+      if (r.lost)
+        s << "**Robot " << i << " was lost:** no beacon for more than " << std::fixed << std::setprecision(1) << lost_timeout_
+          << " s from " << r.lost_at << " s (after its round " << r.last_round << "); the mission ended when the "
+          << "live robots had stopped.\n\n";
+      total += timeouts(r.last);
+    }
+    s << "Wall-clock waits that ran out (planner_status; a loaded machine can change a mission through them): "
+      << total << " in all.\n\n| robot | own capture | subgraph captures | prediction | claims | round barrier | paths |\n"
+      << "|---|---|---|---|---|---|---|\n";
+    for (int i = 0; i < num_robots_; ++i) {
+      const auto& t = robots_[i].last;
+      s << "| " << i << " | " << t.timeouts_observation << " | " << t.timeouts_neighbour_observations << " | "
+        << t.timeouts_prediction << " | " << t.timeouts_claims << " | " << t.timeouts_barrier << " | " << t.timeouts_path
+        << " |\n";
+    }
+    s << "\n";
+    return s.str();
   }
 
   struct Row {
@@ -214,7 +296,7 @@ class MissionMonitor {
   std::map<int, std::set<int>> reported_;  // round -> robots that reported it
   std::map<int, int> stopped_at_;          // robot -> round of its stop
   int last_summary_round_ = -1;
-  double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, mission_timeout_ = 600.0;
+  double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, mission_timeout_ = 600.0, lost_timeout_ = 0.0;
   std::string results_dir_, prefix_ = "robot_", title_ = "MAP-NBV mission";
   std::vector<RobotRecord> robots_;
   std::vector<ros::Subscriber> subs_;

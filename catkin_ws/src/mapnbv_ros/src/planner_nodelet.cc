@@ -252,6 +252,7 @@ class PlannerNodelet : public nodelet::Nodelet {
             return false;
           })) {
         if (!running_ || !ros::ok()) break;
+        ++timeouts_.observation;
         NODELET_WARN("planner %d: capture %u not fused after %.0f s; still waiting", robot_id_, expected, observation_timeout_);
         continue;
       }
@@ -268,6 +269,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         }
         return true;
       });
+      if (!all_in) ++timeouts_.neighbour_observations;
       if (!all_in)
         NODELET_WARN("planner %d: round %u observations of some subgraph members did not arrive within %.1f s",
                      robot_id_, round_, neighbour_observation_timeout_);
@@ -289,9 +291,11 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (!waitFor(l, prediction_timeout_, [&] {
             return fused_ && fused_->header.stamp == fused_stamp && predicted_ && predicted_->header.stamp == fused_stamp &&
                    (!need_octomap || (octomap_ && octomap_->header.stamp == fused_stamp));
-          }))
+          })) {
+        ++timeouts_.prediction;
         NODELET_WARN("planner %d: no prediction for the fused cloud after %.0f s: planning on the observation", robot_id_,
                      prediction_timeout_);
+      }
       // Claims of the lower-ID, still active members for this round.
       std::vector<int> lower;
       for (int k : members)
@@ -316,6 +320,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         auto it = newestClaim(k);
         if (it == claims_.end()) {
           missed.push_back(k);
+          ++timeouts_.claims;
           NODELET_WARN("planner %d: no claim of robot %d for round >= %d within %.1f s; skipped", robot_id_, k,
                        round, claim_timeout_);
           continue;
@@ -351,6 +356,7 @@ class PlannerNodelet : public nodelet::Nodelet {
           occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
                                                          octomap_msg->resolution);
         decision = planner_->decide(pose, observed, predicted, occupancy.get(), claims);
+        timeouts_.path += decision.path_timeouts;
       } catch (const mapnbv::InputError& e) {
         NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());
         ok = false;
@@ -371,11 +377,15 @@ class PlannerNodelet : public nodelet::Nodelet {
       std::vector<int> higher;
       for (int k : members)
         if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
-      waitFor(l, claim_timeout_, [&] {
-        for (int k : higher)
-          if (newestClaim(k) == claims_.end()) return false;
-        return true;
-      });
+      if (!waitFor(l, claim_timeout_, [&] {
+            for (int k : higher)
+              if (newestClaim(k) == claims_.end()) return false;
+            return true;
+          }) && running_ && ros::ok()) {
+        ++timeouts_.barrier;
+        NODELET_WARN("planner %d: higher-ID members did not decide round %d within %.1f s; moving on", robot_id_, round,
+                     claim_timeout_);
+      }
       ++round_;
       saveState();
       if (chosen) sendGoal(decision.chosen());
@@ -475,11 +485,18 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.points_seen = static_cast<std::uint32_t>(points);
     s.novelty = novelty;
     s.view_index = -1;
+    s.timeouts_observation = timeouts_.observation;
+    s.timeouts_neighbour_observations = timeouts_.neighbour_observations;
+    s.timeouts_prediction = timeouts_.prediction;
+    s.timeouts_claims = timeouts_.claims;
+    s.timeouts_barrier = timeouts_.barrier;
+    s.timeouts_path = timeouts_.path;
     if (d) {
       s.max_gain = static_cast<std::uint32_t>(d->max_gain);
       s.planning_ms = d->planning_ms;
       s.candidates = static_cast<std::uint32_t>(d->candidates.size());
       s.paths_planned = d->paths_planned;
+      s.fallback = d->fallback;
       if (d->status == mapnbv::NbvDecision::Status::kChosen) {
         s.gain = static_cast<std::uint32_t>(d->chosen().gain);
         s.path_length = d->chosen().distance;
@@ -550,6 +567,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::size_t points_before_ = 0;  // |S_{t-1}| for the novelty of the next round
   mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
+  struct {  // wall-clock waits that ran out (planner_status reports them)
+    std::uint32_t observation = 0, neighbour_observations = 0, prediction = 0, claims = 0, barrier = 0, path = 0;
+  } timeouts_;
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
   mapnbv_msgs::OctomapBinary::ConstPtr octomap_;
   std::map<std::pair<int, int>, mapnbv_msgs::Claim::ConstPtr> claims_;

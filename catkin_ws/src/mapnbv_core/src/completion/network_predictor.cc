@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 
@@ -46,17 +47,19 @@ CompletionNetwork::CompletionNetwork(const std::string& path, int input_points, 
   } catch (const cv::Exception& e) {
     throw InputError(path, "model does not accept input [1,1," + std::to_string(input_points) + ",3]: " + e.what());
   }
-  if (out.dims != 4 || out.size[0] != 1 || out.size[1] != 1 || out.size[3] != 3 || out.type() != CV_32F) {
+  if (out.dims != 4 || out.size[0] != 1 || out.size[1] != 1 || (out.size[3] != 3 && out.size[3] != 4) ||
+      out.type() != CV_32F) {
     std::string shape;
     for (int d = 0; d < out.dims; ++d) shape += (d ? "," : "") + std::to_string(out.size[d]);
-    throw InputError(path, "model output has shape [" + shape + "], expected [1,1,M,3] float32");
+    throw InputError(path, "model output has shape [" + shape + "], expected [1,1,M,3] or [1,1,M,4] float32");
   }
   output_points_ = out.size[2];
+  output_channels_ = out.size[3];
 }
 
 CompletionNetwork::~CompletionNetwork() = default;
 
-PointCloud CompletionNetwork::run(const PointCloud& input) const {
+PointCloud CompletionNetwork::run(const PointCloud& input, std::vector<float>* errors) const {
   if (static_cast<int>(input.size()) != input_points_)
     throw InputError("network input", "expected " + std::to_string(input_points_) + " points, got " + std::to_string(input.size()));
   const int sizes[4] = {1, 1, input_points_, 3};
@@ -70,24 +73,31 @@ PointCloud CompletionNetwork::run(const PointCloud& input) const {
   }
   PointCloud result(output_points_);
   const float* p = out.ptr<float>();
-  for (int i = 0; i < output_points_; ++i) result[i] = Point(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+  const int c = output_channels_;
+  for (int i = 0; i < output_points_; ++i) result[i] = Point(p[c * i], p[c * i + 1], p[c * i + 2]);
+  if (errors) {
+    errors->clear();
+    if (c == 4)
+      for (int i = 0; i < output_points_; ++i) errors->push_back(std::exp(std::min(p[c * i + 3], 10.f)));
+  }
   return result;
 }
 
-PointCloud CompletionNetwork::complete(const PointCloud& observed) const {
+PointCloud CompletionNetwork::complete(const PointCloud& observed, std::vector<float>* errors) const {
   const Normalization n = computeNormalization(observed);
   const PointCloud sampled = farthestPointSample(normalize(observed, n), input_points_, 0);
-  return denormalize(run(sampled), n);
+  return denormalize(run(sampled, errors), n);
 }
 
 namespace {
 
 class NetworkPredictor : public Predictor {
  public:
-  explicit NetworkPredictor(const PredictorConfig& c) : net_(c.model_path, c.input_points, c.threads) {}
-  PointCloud predict(const PointCloud& observed) const override {
-    if (observed.empty()) throw InputError("observed cloud", "is empty: nothing to predict from");
-    return net_.complete(observed);
+  explicit NetworkPredictor(const PredictorConfig& c) : Predictor(c), net_(c.model_path, c.input_points, c.threads) {}
+  RawPrediction predictRaw(const PointCloud& observed) const override {
+    RawPrediction r;
+    r.points = net_.complete(observed, &r.errors);
+    return r;
   }
 
  private:

@@ -48,6 +48,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
   }
   {
     ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml");
+    ignoreKeys(r, {"voxel_size_ratio"});  // the filter's voxel is the fusion's here
     mc.strategy.predictor = PredictorConfig::fromConfig(r);
     r.rejectUnknownKeys();
   }
@@ -82,6 +83,7 @@ MissionRunner::MissionRunner(const MissionConfig& config)
   voxel_size_ = fc.effectiveVoxelSize();
   TeamStrategyConfig sc = config.strategy;
   sc.planner.voxel_size = voxel_size_;
+  sc.predictor.filter.voxel_size = voxel_size_;
   sc.planner.visibility.point_spacing = voxel_size_;
   sc.planner.camera = config.sim.camera;
   sc.planner.camera_pitch = config.sim.camera_pitch;
@@ -222,6 +224,7 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
         rec.assignment_ms = result.decision_ms;
         rec.assignment_optimal = result.optimal;
         rec.max_gain = p.max_gain;
+        rec.fallback = p.fallback;
         if (p.claimed_voxels > 0) bytes_sent_[p.robot] += claimBytes(p.claimed_voxels);
         if (trace_) trace_->plan(round, p);
         if (p.chosen()) {

@@ -126,4 +126,12 @@ std::unique_ptr<SceneOccupancy> SceneOccupancy::fromBinary(const std::string& da
   return out;
 }
 
+PointCloud notKnownFree(const PointCloud& points, const SceneOccupancy& map) {
+  PointCloud kept;
+  kept.reserve(points.size());
+  for (const auto& p : points)
+    if (map.query(p.cast<double>()) != Occupancy::kFree) kept.push_back(p);
+  return kept;
+}
+
 }  // namespace mapnbv

@@ -47,6 +47,18 @@ float NearestNeighbors::squaredDistance(const Point& q) const {
   return d2;
 }
 
+std::vector<float> NearestNeighbors::kNearestSquared(const Point& q, int k) const {
+  if (!impl_->tree || k <= 0) return {};
+  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(k), impl_->points.size());
+  std::vector<std::size_t> index(n);
+  std::vector<float> d2(n);
+  nanoflann::KNNResultSet<float> result(n);
+  result.init(index.data(), d2.data());
+  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+  d2.resize(result.size());
+  return d2;
+}
+
 void directionalChamfer(const PointCloud& from, const PointCloud& to, double* cd_l2, double* cd_mean) {
   if (to.empty() || from.empty()) {
     *cd_l2 = *cd_mean = std::numeric_limits<double>::infinity();
@@ -73,6 +85,15 @@ double coverageFraction(const PointCloud& ground_truth, const PointCloud& observ
   for (long i = 0; i < static_cast<long>(ground_truth.size()); ++i)
     if (nn.squaredDistance(ground_truth[i]) <= t2) ++covered;
   return static_cast<double>(covered) / ground_truth.size();
+}
+
+FScore fScore(const PointCloud& ground_truth, const PointCloud& cloud, double threshold) {
+  FScore f;
+  if (ground_truth.empty() || cloud.empty()) return f;
+  f.recall = coverageFraction(ground_truth, cloud, threshold);
+  f.precision = coverageFraction(cloud, ground_truth, threshold);
+  f.fscore = f.precision + f.recall > 0 ? 2 * f.precision * f.recall / (f.precision + f.recall) : 0.0;
+  return f;
 }
 
 ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, const PointCloud& observed,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 
@@ -37,6 +38,9 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("min_height", &c.min_height);
   r.get("ground_height", &c.ground_height);
   r.get("obstacle_clearance", &c.obstacle_clearance);
+  r.get("extent_percentile", &c.extent_percentile);
+  if (!(c.extent_percentile > 0.5 && c.extent_percentile <= 1.0))
+    r.fail("extent_percentile", "expected a fraction in (0.5, 1] (1: the paper's maximum)");
   if (!(c.step_deg > 0.0 && c.step_deg <= 360.0)) r.fail("step_deg", "expected a step in (0, 360] degrees");
   if (!(c.cap_step_deg > 0.0 && c.cap_step_deg <= 360.0)) r.fail("cap_step_deg", "expected a step in (0, 360] degrees");
   r.checkNonNegative("cap_height_of_d_max", c.cap_height_of_d_max);
@@ -60,31 +64,44 @@ struct ObjectFrame {
   Eigen::Vector2d footprint_centre = Eigen::Vector2d::Zero();
 };
 
-ObjectFrame objectFrame(const PointCloud& predicted) {
+// The (1 - q)- and q-quantiles of v (q = 1: minimum and maximum); v is reordered.
+std::pair<double, double> range(std::vector<double>& v, double q) {
+  const std::size_t hi = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * (v.size() - 1) + 0.5)));
+  std::nth_element(v.begin(), v.begin() + hi, v.end());
+  const double top = v[hi];
+  std::nth_element(v.begin(), v.begin() + (v.size() - 1 - hi), v.end());
+  return {v[v.size() - 1 - hi], top};
+}
+
+// Extents are taken at the `q` quantile (and 1 - q for minima): a few stray predicted points
+// then do not move the rings far out (q = 1: the paper's maximum).
+ObjectFrame objectFrame(const PointCloud& predicted, double q) {
   ObjectFrame f;
-  f.zmin = 1e300;
-  f.zmax = -1e300;
-  for (const auto& p : predicted) {
-    f.centre += p.cast<double>();
-    f.zmin = std::min(f.zmin, static_cast<double>(p.z()));
-    f.zmax = std::max(f.zmax, static_cast<double>(p.z()));
-  }
+  for (const auto& p : predicted) f.centre += p.cast<double>();
   f.centre /= static_cast<double>(predicted.size());
+  std::vector<double> dist, z, u0, u1;
+  dist.reserve(predicted.size());
+  z.reserve(predicted.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& p : predicted) {
-    f.d_max = std::max(f.d_max, (p.cast<double>() - f.centre).norm());
+    dist.push_back((p.cast<double>() - f.centre).norm());
+    z.push_back(p.z());
     const Eigen::Vector2d d = p.head<2>().cast<double>() - f.centre.head<2>();
     cov += d * d.transpose();
   }
+  f.d_max = range(dist, q).second;
+  std::tie(f.zmin, f.zmax) = range(z, q);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
   f.axis_major = eig.eigenvectors().col(1).normalized();
   f.axis_minor = Eigen::Vector2d(-f.axis_major.y(), f.axis_major.x());
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   for (const auto& p : predicted) {
     const Eigen::Vector2d d = p.head<2>().cast<double>() - f.centre.head<2>();
-    const double u[2] = {d.dot(f.axis_major), d.dot(f.axis_minor)};
-    for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], u[i]), hi[i] = std::max(hi[i], u[i]);
+    u0.push_back(d.dot(f.axis_major));
+    u1.push_back(d.dot(f.axis_minor));
   }
+  double lo[2], hi[2];
+  std::tie(lo[0], hi[0]) = range(u0, q);
+  std::tie(lo[1], hi[1]) = range(u1, q);
   f.footprint_centre = f.centre.head<2>() + f.axis_major * 0.5 * (lo[0] + hi[0]) + f.axis_minor * 0.5 * (lo[1] + hi[1]);
   f.half_major = 0.5 * (hi[0] - lo[0]);
   f.half_minor = 0.5 * (hi[1] - lo[1]);
@@ -224,7 +241,7 @@ std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types();
 std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config,
                                                   const SceneOccupancy* obstacles) {
   if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
-  const ObjectFrame frame = objectFrame(predicted);
+  const ObjectFrame frame = objectFrame(predicted, config.extent_percentile);
   const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
   std::vector<CandidateView> all = space->generate(frame), kept;
   kept.reserve(all.size());

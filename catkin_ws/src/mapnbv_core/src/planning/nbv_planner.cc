@@ -24,6 +24,10 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   c.camera_pitch = pitch_deg * M_PI / 180.0;
   r.get("threads", &c.threads);
   r.get("discard_free_space_predictions", &c.discard_free_space_predictions);
+  r.get("fallback", &c.fallback);
+  r.get("fallback_min_gain", &c.fallback_min_gain);
+  r.checkRange("fallback_min_gain", c.fallback_min_gain, 0.0, 1.0);
+  r.checkOneOf("fallback", c.fallback, {"none", "far_side", "principal_symmetry", "mirror"});
   ConfigReader cand = r.child("candidates");
   c.candidates = CandidateViewConfig::fromConfig(cand);
   cand.rejectUnknownKeys();
@@ -53,6 +57,7 @@ std::string NbvDecision::describe() const {
     case Status::kNoFeasibleCandidate: s << "no candidate view with gain is reachable: holding position"; break;
   }
   s << " (" << candidates.size() << " candidates, " << paths_planned << " paths planned, " << planning_ms << " ms)";
+  if (!fallback.empty()) s << "; on the fallback prediction: " << fallback;
   return s.str();
 }
 
@@ -61,6 +66,12 @@ NbvPlanner::NbvPlanner(const NbvPlannerConfig& config)
   T_base_camera_ = Transform::Identity();
   T_base_camera_.linear() =
       Eigen::AngleAxisd(config.camera_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * opticalToBodyRotation();
+  if (config.fallback != "none" && config.fallback != "far_side") {
+    PredictorConfig pc;
+    pc.type = config.fallback;
+    pc.filter.voxel_size = config.voxel_size;
+    fallback_ = Predictor::create(pc);
+  }
 }
 
 Transform NbvPlanner::cameraPose(const CandidateView& v) const { return v.pose() * T_base_camera_; }
@@ -69,13 +80,9 @@ std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<Can
                                                            const PointCloud& observed, const PointCloud& predicted_in,
                                                            const std::vector<Claim>& claims,
                                                            const SceneOccupancy* occupancy) const {
-  PointCloud kept;
-  if (occupancy && config_.discard_free_space_predictions) {
-    kept.reserve(predicted_in.size());
-    for (const auto& p : predicted_in)
-      if (occupancy->query(p.cast<double>()) != Occupancy::kFree) kept.push_back(p);
-  }
-  const PointCloud& predicted = occupancy && config_.discard_free_space_predictions ? kept : predicted_in;
+  const bool discard = occupancy && config_.discard_free_space_predictions;
+  const PointCloud kept = discard ? notKnownFree(predicted_in, *occupancy) : PointCloud{};
+  const PointCloud& predicted = discard ? kept : predicted_in;
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
   std::unordered_set<VoxelKey, VoxelKeyHash> claimed;
@@ -108,9 +115,54 @@ std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<Can
   return out;
 }
 
+namespace {
+// The observation plus its reflection about the plane, facing the robot, through the observed
+// point farthest from it along its view of the observation's centroid (the fallback far_side).
+PointCloud farSide(const PointCloud& observed, const Eigen::Vector3d& robot) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : observed) c += p.cast<double>();
+  c /= static_cast<double>(observed.size());
+  Eigen::Vector3d v = c - robot;
+  v.z() = 0.0;  // horizontal: objects stand on the ground
+  if (v.norm() < 1e-9) return observed;
+  v.normalize();
+  double far = -1e300;
+  for (const auto& p : observed) far = std::max(far, (p.cast<double>() - robot).dot(v));
+  PointCloud out = observed;
+  out.reserve(2 * observed.size());
+  for (const auto& p : observed) {
+    const double t = (p.cast<double>() - robot).dot(v);
+    out.push_back((p.cast<double>() + 2.0 * (far - t) * v).cast<float>());
+  }
+  return out;
+}
+}  // namespace
+
 NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
                                const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
   const auto t0 = std::chrono::steady_clock::now();
+  NbvDecision d = decideOn(current_pose, observed, predicted, occupancy, lower_id_claims);
+  const bool negligible = d.status == NbvDecision::Status::kChosen &&
+                          static_cast<double>(d.max_gain) < config_.fallback_min_gain * static_cast<double>(observed.size());
+  if ((d.status != NbvDecision::Status::kChosen || negligible) && config_.fallback != "none" && !observed.empty()) {
+    const std::string why = negligible ? "the best gain (" + std::to_string(d.max_gain) + " voxels) is negligible"
+                            : d.status == NbvDecision::Status::kNoGain ? "no candidate view would see anything new"
+                                                                       : "no candidate view with gain was reachable";
+    const PointCloud alternative = fallback_ ? fallback_->predict(observed) : farSide(observed, current_pose.translation());
+    NbvDecision f = decideOn(current_pose, observed, alternative, occupancy, lower_id_claims);
+    if (f.status == NbvDecision::Status::kChosen && f.max_gain > d.max_gain) {
+      f.fallback = why + std::string(" on the prediction; planned on ") + config_.fallback + " of the observation";
+      f.paths_planned += d.paths_planned;
+      f.path_timeouts += d.path_timeouts;
+      d = std::move(f);
+    }
+  }
+  d.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+NbvDecision NbvPlanner::decideOn(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
+                                 const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
   NbvDecision d;
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
   d.candidates = evaluateGains(views, observed, predicted, lower_id_claims, occupancy);
@@ -173,7 +225,7 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
     }
     // Everything above the threshold is unreachable: threshold again over the rest.
   }
-  d.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (planner) d.path_timeouts = planner->timeouts();
   return d;
 }
 

@@ -197,12 +197,17 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   rrt.setup();
   // Deterministic budget: count termination checks (one per iteration), with a wall-time cap.
   int iterations = 0;
+  bool out_of_time = false;
   const auto t0 = std::chrono::steady_clock::now();
   ob::PlannerTerminationCondition ptc([&] {
-    return ++iterations > config_.max_iterations ||
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > config_.max_time;
+    if (++iterations > config_.max_iterations) return true;
+    out_of_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > config_.max_time;
+    return out_of_time;
   });
-  if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) {
+    if (out_of_time) ++timeouts_;
+    return std::nullopt;
+  }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   SeededSimplifier simplifier(si, seed + 1);
   simplifier.reduceVertices(*path, config_.simplify_iterations);

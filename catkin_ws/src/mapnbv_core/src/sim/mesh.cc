@@ -52,6 +52,9 @@ void placeMesh(const MeshPlacement& placement, const std::string& name, Triangle
   } catch (const InputError& e) {
     throw InputError(name + ":up_axis", e.what());
   }
+  if (!(placement.stretch.minCoeff() > 0.0) || !placement.stretch.allFinite())
+    throw InputError(name + ":stretch", "expected three positive finite factors");
+  up.prescale(placement.stretch);  // stretch along the world axes, after the up-axis rotation
   mesh->transform(up);
   Eigen::AlignedBox3f box = mesh->bounds();
   const double longest = box.sizes().maxCoeff();

@@ -16,6 +16,7 @@ SceneObjectConfig SceneObjectConfig::fromConfig(ConfigReader& r) {
   r.get("anchor", &c.placement.anchor);
   r.get("position", &c.placement.position);
   r.get("yaw_deg", &c.placement.yaw_deg);
+  r.get("stretch", &c.placement.stretch);
   r.get("drop_objects", &c.load.drop_objects);  // e.g. [Wake, "Propeller*"]
   r.rejectUnknownKeys();
   r.checkOneOf("up_axis", c.placement.up_axis, {"x", "y", "z", "-x", "-y", "-z"});

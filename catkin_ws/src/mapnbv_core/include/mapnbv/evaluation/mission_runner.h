@@ -60,6 +60,7 @@ struct RoundRecord {
   int view_index = -1;
   Eigen::Vector3d view = Eigen::Vector3d::Zero();
   int subgraph_size = 1;
+  std::string fallback;         // non-empty: the planner decided on its fallback prediction (why)
 };
 
 class MissionRunner {

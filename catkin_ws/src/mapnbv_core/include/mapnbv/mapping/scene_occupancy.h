@@ -38,4 +38,8 @@ class SceneOccupancy {
   double max_range_;
 };
 
+// The points of `points` that the map does not know to be free (occupied or unknown): what
+// observation has not refuted of a prediction.
+PointCloud notKnownFree(const PointCloud& points, const SceneOccupancy& map);
+
 }  // namespace mapnbv

@@ -8,6 +8,7 @@
 // Distances are in metres; the *_normalized variants divide by the object size (squared for
 // CD-l2), so objects of different sizes compare.
 #include <memory>
+#include <vector>
 
 #include "mapnbv/common/types.h"
 
@@ -21,6 +22,8 @@ class NearestNeighbors {
   bool empty() const;
   // Squared distance to the nearest point; +inf if the cloud is empty.
   float squaredDistance(const Point& query) const;
+  // Squared distances to the k nearest points, ascending (fewer when the cloud is smaller).
+  std::vector<float> kNearestSquared(const Point& query, int k) const;
 
  private:
   struct Impl;
@@ -46,5 +49,13 @@ ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, con
 // Directional CD-l2 and mean distance from `from` to `to`.
 void directionalChamfer(const PointCloud& from, const PointCloud& to, double* cd_l2, double* cd_mean);
 double coverageFraction(const PointCloud& ground_truth, const PointCloud& observed, double threshold);
+
+// F-score at distance `threshold` (Tatarchenko et al. 2019, the completion literature's
+// standard): precision = fraction of `cloud` within threshold of the ground truth, recall =
+// fraction of the ground truth within threshold of `cloud`, F = 2PR / (P + R).
+struct FScore {
+  double precision = 0.0, recall = 0.0, fscore = 0.0;
+};
+FScore fScore(const PointCloud& ground_truth, const PointCloud& cloud, double threshold);
 
 }  // namespace mapnbv

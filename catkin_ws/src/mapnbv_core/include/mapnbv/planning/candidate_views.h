@@ -52,6 +52,10 @@ struct CandidateViewConfig {
   double min_height = -1e9;          // metres above ground_height; default: no ground check
   double ground_height = 0.0;
   double obstacle_clearance = 0.0;   // metres to the nearest occupied OctoMap cell
+  // Centre, d_max, z range and footprint from this quantile of the predicted points (1 - it for
+  // minima) rather than their extremes, so that stray predicted points do not throw the views
+  // far out; 1: the paper's maximum.
+  double extent_percentile = 1.0;
 
   static CandidateViewConfig fromConfig(ConfigReader& reader);
 };

@@ -12,13 +12,23 @@
 //    shortest path (RRT-Connect, or Euclidean distance in the free-floating camera setup).
 //    Candidates are planned in order of straight-line distance (a lower bound on path length),
 //    stopping once none left can beat the best path. When every candidate above the threshold
-//    is unreachable, the maximum is recomputed over the remaining ones; if nothing is
-//    reachable the decision says so and the robot holds position.
+//    is unreachable, the maximum is recomputed over the remaining ones;
+//  - fallback: when no candidate would see anything new, or none with gain is reachable, or the
+//    best gain is negligible (below fallback_min_gain x the observed voxels: a prediction that
+//    adds only strays), the prediction may be what is wrong (views placed around stray points,
+//    a shape the network got wrong), not the object covered: the decision is made again on a
+//    prediction without learning (`fallback`), and says so. Only if that finds nothing either
+//    does the first decision stand. far_side: a closed object goes on behind what is seen, so
+//    the observation is reflected about the plane through its farthest point as seen from the
+//    robot, facing it (for a compact object seen from one side this is its back; the footprint
+//    symmetries would mirror a one-sided patch about its own centre, and put views inside it);
+//    principal_symmetry and mirror: the predictors of those names.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "mapnbv/common/config_reader.h"
+#include "mapnbv/completion/predictor.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/mapping/voxel_cloud.h"
 #include "mapnbv/planning/candidate_views.h"
@@ -50,9 +60,11 @@ struct NbvPlannerConfig {
   // they neither count as gain nor occlude. Without this, a wrong prediction keeps a view that
   // was just captured attractive and the robot stays where it is.
   bool discard_free_space_predictions = true;
+  std::string fallback = "far_side";            // none | far_side | principal_symmetry | mirror
+  double fallback_min_gain = 0.01;              // x observed voxels: a smaller best gain is no gain
 
   // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads,
-  // discard_free_space_predictions and the sub-maps
+  // discard_free_space_predictions, fallback, fallback_min_gain and the sub-maps
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
 };
@@ -76,6 +88,8 @@ struct NbvDecision {
   std::vector<CandidateEvaluation> candidates;
   double planning_ms = 0.0;
   int paths_planned = 0;
+  int path_timeouts = 0;  // path queries cut by the planner's wall-time cap (path_planner.max_time)
+  std::string fallback;  // non-empty: why the decision was made on the fallback prediction
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }
   std::string describe() const;
@@ -99,7 +113,11 @@ class NbvPlanner {
   Transform cameraPose(const CandidateView& v) const;
 
  private:
+  NbvDecision decideOn(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
+                       const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
+
   NbvPlannerConfig config_;
+  std::unique_ptr<Predictor> fallback_;
   CameraModel camera_;
   Transform T_base_camera_;
   std::unique_ptr<VisibilityEstimator> visibility_;

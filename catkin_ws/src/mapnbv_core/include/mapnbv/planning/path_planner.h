@@ -44,12 +44,16 @@ class PathPlanner {
   // was found (the candidate is infeasible).
   std::optional<PlannedPath> plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+  // Queries that the wall-time cap (max_time) ended before max_iterations: a loaded machine can
+  // turn a reachable view into an unreachable one there, so the planners count and report them.
+  int timeouts() const { return timeouts_; }
 
  private:
   const SceneOccupancy& occupancy_;
   mutable Eigen::Vector3d start_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::AlignedBox3d unknown_box_, bounds_;
   PathPlannerConfig config_;
+  mutable int timeouts_ = 0;
 };
 
 double pathLength(const std::vector<Eigen::Vector3d>& waypoints);

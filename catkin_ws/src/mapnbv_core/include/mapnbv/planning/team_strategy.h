@@ -82,6 +82,7 @@ struct RobotPlan {
   double planning_ms = 0.0;        // this robot's own decision time
   std::vector<CandidateSummary> candidates;           // what it scored (may be empty)
   std::shared_ptr<const PointCloud> prediction;       // what it planned on (null: none)
+  std::string fallback;                               // non-empty: decided on the fallback prediction, and why
   bool chosen() const { return status == NbvDecision::Status::kChosen; }
 };
 

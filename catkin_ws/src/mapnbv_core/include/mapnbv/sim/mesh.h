@@ -23,6 +23,9 @@ struct MeshPlacement {
   std::string up_axis = "z";   // which file axis points up: x, y, z, -x, -y, -z
   double size = 0.0;           // > 0: scale so the longest bounding-box side is `size` metres
   double scale = 1.0;          // used when size == 0
+  // Anisotropic scale along world x, y, z (after the up-axis rotation, before `size`): varies an
+  // object's proportions (completion training data). Ones: as the file is.
+  Eigen::Vector3d stretch = Eigen::Vector3d::Ones();
   // Before the pose is applied the mesh is moved so its bounding box is centred in x/y and
   // its lowest point is at z = 0 ("bottom_center"), or centred in all axes ("center"), or kept.
   std::string anchor = "bottom_center";

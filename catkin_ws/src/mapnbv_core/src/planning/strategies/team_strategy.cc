@@ -40,6 +40,7 @@ RobotPlan planFromDecision(int robot, const NbvDecision& d) {
   p.status = d.status;
   p.max_gain = d.max_gain;
   p.planning_ms = d.planning_ms;
+  p.fallback = d.fallback;
   if (d.status == NbvDecision::Status::kChosen) {
     const CandidateEvaluation& e = d.chosen();
     p.view = e.view;

@@ -1,0 +1,82 @@
+#include "mapnbv/completion/prediction_filter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mapnbv/metrics/reconstruction_metrics.h"
+
+namespace mapnbv {
+
+PredictionFilterConfig PredictionFilterConfig::fromConfig(ConfigReader& r) {
+  PredictionFilterConfig c;
+  r.get("enabled", &c.enabled);
+  r.get("observed_radius", &c.observed_radius);
+  r.get("max_error", &c.max_error);
+  r.get("outlier_neighbours", &c.outlier_neighbours);
+  r.get("outlier_factor", &c.outlier_factor);
+  r.get("extent_margin", &c.extent_margin);
+  r.checkNonNegative("observed_radius", c.observed_radius);
+  r.checkNonNegative("max_error", c.max_error);
+  r.checkRange("outlier_neighbours", c.outlier_neighbours, 0, 256);
+  r.checkPositive("outlier_factor", c.outlier_factor);
+  return c;
+}
+
+PointCloud filterPrediction(const PointCloud& observed, const PointCloud& predicted, const std::vector<float>* errors,
+                            const PredictionFilterConfig& c, FilterStats* stats) {
+  FilterStats s;
+  s.raw = predicted.size();
+  PointCloud out = observed;
+  if (observed.empty()) return predicted;  // nothing to be consistent with
+  Eigen::AlignedBox3f box;
+  for (const auto& p : observed) box.extend(p);
+  const float margin = static_cast<float>(c.extent_margin * box.sizes().maxCoeff());
+  Eigen::AlignedBox3f bound(box.min() - Eigen::Vector3f::Constant(margin), box.max() + Eigen::Vector3f::Constant(margin));
+  const NearestNeighbors seen(observed);
+  const float r2 = static_cast<float>(std::pow(c.observed_radius * c.voxel_size, 2));
+  PointCloud missing;  // predicted points where nothing was observed
+  missing.reserve(predicted.size());
+  for (std::size_t i = 0; i < predicted.size(); ++i) {
+    const Point& p = predicted[i];
+    if (!p.allFinite()) continue;
+    if (seen.squaredDistance(p) <= r2) {
+      ++s.near_observed;
+      continue;
+    }
+    if (errors && c.max_error > 0.0 && i < errors->size() && (*errors)[i] > c.max_error) {
+      ++s.uncertain;
+      continue;
+    }
+    if (c.extent_margin >= 0.0 && !bound.contains(p)) {
+      ++s.outside_extent;
+      continue;
+    }
+    missing.push_back(p);
+  }
+  if (c.outlier_neighbours > 0 && static_cast<int>(missing.size()) > c.outlier_neighbours) {
+    // Strays: far from their own neighbours, relative to the typical spacing of the prediction.
+    const NearestNeighbors nn(missing);
+    std::vector<double> mean_d(missing.size());
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+      const std::vector<float> d2 = nn.kNearestSquared(missing[i], c.outlier_neighbours + 1);  // includes itself
+      double m = 0;
+      for (std::size_t k = 1; k < d2.size(); ++k) m += std::sqrt(d2[k]);
+      mean_d[i] = d2.size() > 1 ? m / (d2.size() - 1) : 0.0;
+    }
+    std::vector<double> sorted = mean_d;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double limit = c.outlier_factor * sorted[sorted.size() / 2];
+    PointCloud kept;
+    kept.reserve(missing.size());
+    for (std::size_t i = 0; i < missing.size(); ++i)
+      if (mean_d[i] <= limit) kept.push_back(missing[i]);
+      else ++s.outliers;
+    missing.swap(kept);
+  }
+  s.kept = missing.size();
+  out.insert(out.end(), missing.begin(), missing.end());
+  if (stats) *stats = s;
+  return out;
+}
+
+}  // namespace mapnbv
