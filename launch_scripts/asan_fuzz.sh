@@ -7,6 +7,8 @@
 # cores the first time.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/usage.sh"
+mapnbv_no_args "$0" "$@"
 REPO_ROOT="$(cd "$here/.." && pwd)"
 export PATH="/usr/bin:/bin:$PATH"
 export ROS_HOME="${ROS_HOME:-$REPO_ROOT/.ros_home}"
@@ -32,4 +34,4 @@ set +u
 set -u
 # Leaks are not the point here (ROS and OpenCV keep singletons alive at exit); memory errors are.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:halt_on_error=1"
-exec rostest mapnbv_ros fuzz_nodelets.test "$@"
+exec rostest mapnbv_ros fuzz_nodelets.test

@@ -7,6 +7,8 @@
 #   MAPNBV_BENCHMARK_OUT=/tmp/b benchmark.sh --objects ~/meshes --up-axis y --size 30
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/usage.sh"
+mapnbv_help "$0" "$@"  # the rest goes to mapnbv_evaluate, which rejects what it does not take
 "$here/install_deps.sh"
 "$here/build.sh" > /dev/null
 . "$here/env.sh"

@@ -2,6 +2,8 @@
 # Idempotent: installs only the Debian packages from debian_packages.txt that are missing.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/usage.sh"
+mapnbv_no_args "$0" "$@"
 mapfile -t wanted < <(grep -v '^\s*#' "$here/debian_packages.txt" | sed '/^\s*$/d')
 missing=()
 for p in "${wanted[@]}"; do

@@ -13,11 +13,17 @@
 # Stop the robot with SIGINT or SIGTERM to this script's process group.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/usage.sh"
+mapnbv_help "$0" "$@"
 launch=robot.launch
 if [ "${1:-}" = "--real" ]; then launch=real_robot.launch; shift; fi
-id="${1:?usage: robot_host.sh [--real] ID [launch args...] (ROS_MASTER_URI and ROS_IP set)}"
+[ "$#" -ge 1 ] || mapnbv_reject "$0" "missing the robot ID"
+id="$1"
 shift
-case "$id" in (*[!0-9]*|'') echo "robot_host.sh: ID must be a robot id (0, 1, ...), got '$id'" >&2; exit 2;; esac
+case "$id" in (*[!0-9]*|'') mapnbv_reject "$0" "ID must be a robot id (0, 1, ...), got '$id'";; esac
+for a in "$@"; do
+  case "$a" in *:=*) ;; *) mapnbv_reject "$0" "unexpected argument '$a' (expected roslaunch arguments name:=value)" ;; esac
+done
 if [ -z "${ROS_MASTER_URI:-}" ]; then
   echo "robot_host.sh: ROS_MASTER_URI is not set (expected http://MASTER_HOST:PORT)" >&2; exit 2
 fi

@@ -46,4 +46,7 @@ def main(results_dir):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "build/test_results"))
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("results_dir", nargs="?", default="build/test_results", help="catkin's test_results folder")
+    sys.exit(main(ap.parse_args().results_dir))

@@ -5,6 +5,10 @@
 #   view_space_ceilings.sh results/benchmark_view_spaces
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/usage.sh"
+mapnbv_help "$0" "$@"
+for a in "$@"; do case "$a" in -*) mapnbv_reject "$0" "unknown option '$a'" ;; esac; done
+[ "$#" -eq 1 ] || mapnbv_reject "$0" "expected one RESULTS_DIR"
 . "$here/env.sh"
 out="${1:?usage: view_space_ceilings.sh RESULTS_DIR}"
 bin="$REPO_ROOT/catkin_ws/devel/lib/mapnbv_core/mapnbv_view_space_ceiling"

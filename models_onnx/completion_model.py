@@ -341,6 +341,8 @@ def directional_cd_l2(src: torch.Tensor, dst: torch.Tensor):
 
 
 if __name__ == "__main__":
+    import argparse
+    argparse.ArgumentParser(description="Prints the default model configuration and its size.").parse_args()
     cfg = ModelConfig()
     net = CompletionNet(cfg)
     print(cfg)

@@ -13,7 +13,7 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import free_port, ros_env  # noqa: E402
+from mapnbv_test_utils import free_port, ros_env, stop  # noqa: E402
 BOX = os.path.join(HERE, "..", "sensing_two_robots", "target_box.obj")
 
 
@@ -24,7 +24,8 @@ class NodesRejectBadInput(unittest.TestCase):
         cls.port = free_port()
         cls.env = ros_env(os.environ, cls.port)
         cls.master = subprocess.Popen(["rosmaster", "--core", "-p", str(cls.port)], env=cls.env,
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        cls.addClassCleanup(stop, cls.master)  # also when the rest of setUpClass fails
         deadline = time.time() + 20
         while time.time() < deadline:
             with socket.socket() as s:
@@ -36,8 +37,6 @@ class NodesRejectBadInput(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        cls.master.terminate()
-        cls.master.wait(10)
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def run_sim(self, yaml_text, name):

@@ -30,7 +30,7 @@ GENERATOR = os.path.join(SCRIPTS, "make_rviz_config.py")
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 sys.path.insert(0, SCRIPTS)
-from mapnbv_test_utils import free_port, ros_env  # noqa: E402
+from mapnbv_test_utils import free_port, ros_env, stop  # noqa: E402
 import make_rviz_config  # noqa: E402
 
 RVIZ_SECONDS = 9.0
@@ -79,6 +79,9 @@ class RvizConfig(unittest.TestCase):
             ["roslaunch", "-p", str(cls.port), "mapnbv_ros", "sim_team.launch", "scene:=" + SCENE,
              "num_robots:=2", "seed:=3", "motion_mode:=fly"],
             env=cls.env, stdout=cls.mission_log, stderr=subprocess.STDOUT, start_new_session=True)
+        # Registered at once: if the rest of setUpClass fails (a missing message package, say),
+        # tearDownClass does not run, but this does, so the mission never outlives the test.
+        cls.addClassCleanup(cls.stop_mission)
         deadline = time.time() + 30
         while time.time() < deadline:
             with socket.socket() as s:
@@ -109,13 +112,8 @@ class RvizConfig(unittest.TestCase):
         cls.subs = [rospy.Subscriber(t, ty, keep(t), queue_size=100) for t, ty in topics]
 
     @classmethod
-    def tearDownClass(cls):
-        try:
-            os.killpg(cls.mission.pid, signal.SIGINT)
-            cls.mission.wait(20)
-        except (subprocess.TimeoutExpired, ProcessLookupError):
-            os.killpg(cls.mission.pid, signal.SIGKILL)
-            cls.mission.wait(5)
+    def stop_mission(cls):
+        stop(cls.mission, 20)
         cls.mission_log.close()
         shutil.rmtree(cls.dir, ignore_errors=True)
 
@@ -316,6 +314,28 @@ class RvizConfig(unittest.TestCase):
                                env=self.env, capture_output=True, text=True, timeout=60)
             self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
             self.assertNotIn("/rviz", p.stdout.split())  # off unless asked for
+
+    def test_6_offscreen_screenshot_shows_the_team(self):
+        """launch_scripts/rviz_screenshot.sh on this mission (every message it shows is latched, so
+        rviz, started late, still gets them): the grabbed picture is not blank and shows each
+        robot's palette colour (its fused cloud and flown path)."""
+        out = os.path.join(self.dir, "shots")
+        p = subprocess.run(["bash", os.path.join(REPO, "launch_scripts", "rviz_screenshot.sh"), "--robots", "2",
+                            "--scene", SCENE, "--out", out, "--at", "stopped", "--settle", "5", "--timeout", "240"],
+                           env=self.env, capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        from PIL import Image
+        img = Image.open(os.path.join(out, "rviz_stopped.png")).convert("RGB")
+        self.assertEqual(img.size, (1280, 900))
+        pixels = list(img.getdata())
+        distinct = len(set(pixels))
+        self.assertGreater(distinct, 200, "the picture is nearly uniform: %d colours" % distinct)
+        for robot in range(2):
+            target = hex_key(make_rviz_config.robot_colour(robot))
+            r, g, b = (round(255 * c) for c in target)
+            near = sum(1 for (x, y, z) in pixels if (x - r) ** 2 + (y - g) ** 2 + (z - b) ** 2 < 30 ** 2)
+            self.assertGreater(near, 300, "robot %d's colour %s is (nearly) absent: %d pixels" %
+                               (robot, make_rviz_config.robot_colour(robot), near))
 
     def test_5_committed_example_is_current(self):
         committed = os.path.join(REPO, "config", "mapnbv_team.rviz")

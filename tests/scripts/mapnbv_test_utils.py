@@ -24,16 +24,27 @@ def ros_env(environ, port):
     return dict(environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
 
 
-def run_ros_mission(out_dir, scene, seed, num_robots=2, motion_mode="fly", timeout=300):
+def run_ros_mission(out_dir, scene, seed, num_robots=2, motion_mode="fly", timeout=300, extra_args=()):
     """Runs main_job.launch (simulator, relay, per-robot nodelets, mission monitor) with its own
-    master; returns the rows of metrics.csv. Raises AssertionError if the mission did not end."""
+    master; returns the rows of metrics.csv. Raises AssertionError if the mission did not end.
+    The launch runs in a process group of its own, ended whatever happens (nothing outlives it)."""
     port = free_port()
-    p = subprocess.run(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "scene:=" + scene,
-                        "results_dir:=" + out_dir, "seed:=%d" % seed, "num_robots:=%d" % num_robots,
-                        "motion_mode:=" + motion_mode],
-                       env=ros_env(os.environ, port), capture_output=True, text=True, timeout=timeout)
+    os.makedirs(out_dir, exist_ok=True)
+    log_path = os.path.join(out_dir, "launch.log")
+    with open(log_path, "w") as log:
+        p = subprocess.Popen(["roslaunch", "-p", str(port), "mapnbv_ros", "main_job.launch", "scene:=" + scene,
+                              "results_dir:=" + out_dir, "seed:=%d" % seed, "num_robots:=%d" % num_robots,
+                              "motion_mode:=" + motion_mode] + list(extra_args),
+                             env=ros_env(os.environ, port), stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            p.wait(timeout)
+        except subprocess.TimeoutExpired:
+            pass
+        finally:
+            stop(p)
     if not os.path.exists(os.path.join(out_dir, "summary.md")):
-        raise AssertionError("mission did not finish:\n" + (p.stdout + p.stderr)[-3000:])
+        with open(log_path) as f:
+            raise AssertionError("mission did not finish:\n" + f.read()[-3000:])
     with open(os.path.join(out_dir, "metrics.csv")) as f:
         return list(csv.DictReader(f))
 
@@ -121,18 +132,27 @@ class TestNetwork:
 
 
 def stop(p, timeout=15):
-    if p is None or p.poll() is not None:
+    """Ends p's process group (p started with start_new_session): SIGINT, then SIGTERM, then
+    SIGKILL, `timeout` s each; then kills what is left of the group once its leader is gone
+    (a roslaunch that died leaves its master and nodes in the group)."""
+    if p is None:
         return
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        if p.poll() is not None:
+            break
         try:
             os.killpg(p.pid, sig)
         except ProcessLookupError:
-            return
+            break
         try:
             p.wait(timeout)
-            return
+            break
         except subprocess.TimeoutExpired:
             continue
+    try:
+        os.killpg(p.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
 
 
 def remove_test_output(out_dir):

@@ -33,7 +33,7 @@ add_executable(simulator_node src/simulator_node.cc)
 target_link_libraries(simulator_node mapnbv_ros ${catkin_LIBRARIES})
 
 add_executable(planner_node src/planner_node.cc)
-target_link_libraries(planner_node ${catkin_LIBRARIES})
+target_link_libraries(planner_node mapnbv_ros ${catkin_LIBRARIES})
 
 add_executable(mission_monitor src/mission_monitor_node.cc)
 target_link_libraries(mission_monitor mapnbv_ros ${catkin_LIBRARIES})
@@ -59,7 +59,7 @@ install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node planner_node missi
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # rviz: the configuration generator and the launcher (rviz:=true in the launch files).
-catkin_install_python(PROGRAMS scripts/make_rviz_config.py scripts/rviz_launcher.py
+catkin_install_python(PROGRAMS scripts/make_rviz_config.py scripts/rviz_launcher.py scripts/rviz_screenshot.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

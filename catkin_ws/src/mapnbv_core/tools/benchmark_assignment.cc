@@ -12,23 +12,28 @@
 #include <cstring>
 
 #include "benchmark_scene.h"
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/view_assignment.h"
 
 using namespace mapnbv;
 
+namespace {
+const char* kUsage =
+    "usage: mapnbv_benchmark_assignment [--mesh FILE] [--points 16384] [--max-robots 8] [--threads 2]\n"
+    "The centralized optimal assignment against sequential greedy and enumeration (prints figures).\n";
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string mesh_path = MAPNBV_DEFAULT_MESH;
   int points = 16384, max_robots = 8, threads = 2;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--mesh")) mesh_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--max-robots")) max_robots = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    else {
-      std::fprintf(stderr, "unknown option %s (see the header of tools/benchmark_assignment.cc)\n", argv[i]);
-      return 2;
-    }
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    if (p.flag() == "--mesh") mesh_path = p.value();
+    else if (p.flag() == "--points") points = p.intIn(1, 10000000);
+    else if (p.flag() == "--max-robots") max_robots = p.intIn(1, 64);
+    else if (p.flag() == "--threads") threads = p.intIn(1, 256);
+    else p.unknown();
   }
   omp_set_num_threads(threads);
   NbvPlannerConfig cfg;

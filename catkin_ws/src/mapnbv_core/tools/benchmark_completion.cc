@@ -10,19 +10,29 @@
 #include <string>
 #include <vector>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/completion/network_predictor.h"
 
 using namespace mapnbv;
+
+namespace {
+const char* kUsage =
+    "usage: mapnbv_benchmark_completion [--model models_onnx/completion.onnx] [--threads 2] [--runs 30]\n"
+    "  [--observed 6000 (points of the fused cloud)]\n"
+    "Completion-network inference in C++ through OpenCV dnn (prints figures).\n";
+}  // namespace
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   std::string model = MAPNBV_DEFAULT_MODEL;
   int threads = 2, runs = 30, observed_points = 6000;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--model")) model = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--observed")) observed_points = std::atoi(argv[i + 1]);
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    if (p.flag() == "--model") model = p.value();
+    else if (p.flag() == "--threads") threads = p.intIn(1, 256);
+    else if (p.flag() == "--runs") runs = p.intIn(1, 100000);
+    else if (p.flag() == "--observed") observed_points = p.intIn(1, 10000000);
+    else p.unknown();
   }
   try {
     const auto t_load = Clock::now();

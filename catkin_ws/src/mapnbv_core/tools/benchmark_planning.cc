@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "benchmark_scene.h"
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/planning/nbv_planner.h"
@@ -23,6 +24,13 @@
 #include "mapnbv/sim/surface_sampling.h"
 
 using namespace mapnbv;
+
+namespace {
+const char* kUsage =
+    "usage: mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]\n"
+    "  [--hpr-exponent 1.5] [--zbuffer-scale 0.25]\n"
+    "One MAP-NBV planning step: visibility by HPR and z-buffer, RRT-Connect queries (prints figures).\n";
+}  // namespace
 using Clock = std::chrono::steady_clock;
 
 static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
@@ -35,13 +43,15 @@ int main(int argc, char** argv) {
   std::string mesh_path = MAPNBV_DEFAULT_MESH;
   int points = 16384, runs = 10, threads = 2;
   double hpr_exponent = VisibilityConfig{}.hpr_radius_exponent, zbuffer_scale = VisibilityConfig{}.zbuffer_scale;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--mesh")) mesh_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--hpr-exponent")) hpr_exponent = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--zbuffer-scale")) zbuffer_scale = std::atof(argv[i + 1]);
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    if (p.flag() == "--mesh") mesh_path = p.value();
+    else if (p.flag() == "--points") points = p.intIn(1, 10000000);
+    else if (p.flag() == "--runs") runs = p.intIn(1, 100000);
+    else if (p.flag() == "--threads") threads = p.intIn(1, 256);
+    else if (p.flag() == "--hpr-exponent") hpr_exponent = p.doubleIn(0.0, 100.0);
+    else if (p.flag() == "--zbuffer-scale") zbuffer_scale = p.doubleIn(1e-3, 100.0);
+    else p.unknown();
   }
   omp_set_num_threads(threads);
   NbvPlannerConfig cfg;

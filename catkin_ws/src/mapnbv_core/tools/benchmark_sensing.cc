@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/mapping/voxel_cloud.h"
@@ -18,6 +19,12 @@
 
 using namespace mapnbv;
 using Clock = std::chrono::steady_clock;
+
+namespace {
+const char* kUsage =
+    "usage: mapnbv_benchmark_sensing [--triangles 100000] [--frames 50] [--threads 2]\n"
+    "Render, segmentation, voxel fusion and OctoMap update per frame (prints figures).\n";
+}  // namespace
 
 // UV sphere with about `triangles` triangles, radius r.
 static TriangleMesh sphere(int triangles, float r) {
@@ -47,10 +54,12 @@ static double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int triangles = 100000, frames = 50, threads = 2;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--triangles")) triangles = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    if (p.flag() == "--triangles") triangles = p.intIn(8, 100000000);
+    else if (p.flag() == "--frames") frames = p.intIn(1, 100000);
+    else if (p.flag() == "--threads") threads = p.intIn(1, 256);
+    else p.unknown();
   }
   RayCaster rc;
   const TriangleMesh mesh = sphere(triangles, 5.f);

@@ -42,6 +42,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/evaluation/mission_runner.h"
 #include "mapnbv/mapping/point_cloud_io.h"
 
@@ -84,8 +85,16 @@ struct Settings {
   bool trace = false;
 };
 
+const char* kUsage =
+    "usage: mapnbv_evaluate [--experiment config/benchmark.yaml] [--out DIR] [--jobs N]\n"
+    "  [--objects MANIFEST_OR_FOLDER]... [--up-axis z] [--size 20 | --size 0 --scale 0.01]\n"
+    "  [--per-class N] [--class NAME] [--strategies map_nbv,frontier] [--team-sizes 2,4,6]\n"
+    "  [--seeds 1,2] [--only OBJECT_ID,...] [--trace] [--no-merge] [--force] [--list]\n"
+    "Batch evaluator: missions over objects x strategies x team sizes x seeds, one worker process\n"
+    "each; resumable; writes rounds.csv, runs.csv and experiment.yaml (see tools/evaluate.cc).\n";
+
 [[noreturn]] void usage(const std::string& message) {
-  std::fprintf(stderr, "mapnbv_evaluate: %s (see the header of tools/evaluate.cc)\n", message.c_str());
+  std::fprintf(stderr, "mapnbv_evaluate: %s\n%s", message.c_str(), kUsage);
   std::exit(2);
 }
 
@@ -364,31 +373,28 @@ int main(int argc, char** argv) {
   int jobs_cli = 0, per_class_cli = -1;
   double size_cli = -1.0, scale_cli = -1.0;
   bool force = false, list_only = false, settings_trace = false, no_merge = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--run-job") return runJob(next());
-    if (a == "--experiment") experiment = next();
-    else if (a == "--out") out_dir = next();
-    else if (a == "--jobs") jobs_cli = parseInt(a, next());
-    else if (a == "--objects") objects_cli.push_back(next());
-    else if (a == "--up-axis") up_axis_cli = next();
-    else if (a == "--size") size_cli = parseDouble(a, next());
-    else if (a == "--scale") scale_cli = parseDouble(a, next());
-    else if (a == "--per-class") per_class_cli = parseInt(a, next());
-    else if (a == "--class") class_cli = next();
-    else if (a == "--strategies") strategies_cli = next();
-    else if (a == "--team-sizes") teams_cli = next();
-    else if (a == "--seeds") seeds_cli = next();
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    const std::string a = p.flag();
+    if (a == "--run-job") return runJob(p.value());
+    if (a == "--experiment") experiment = p.value();
+    else if (a == "--out") out_dir = p.value();
+    else if (a == "--jobs") jobs_cli = p.intIn(1, 1024);
+    else if (a == "--objects") objects_cli.push_back(p.value());
+    else if (a == "--up-axis") up_axis_cli = p.value();
+    else if (a == "--size") size_cli = p.doubleIn(0.0, 1e6);
+    else if (a == "--scale") scale_cli = p.doubleIn(1e-12, 1e12);
+    else if (a == "--per-class") per_class_cli = p.intIn(0, 1000000);
+    else if (a == "--class") class_cli = p.value();
+    else if (a == "--strategies") strategies_cli = p.value();
+    else if (a == "--team-sizes") teams_cli = p.value();
+    else if (a == "--seeds") seeds_cli = p.value();
     else if (a == "--force") force = true;
     else if (a == "--trace") settings_trace = true;
     else if (a == "--no-merge") no_merge = true;
-    else if (a == "--only") only_cli = next();
+    else if (a == "--only") only_cli = p.value();
     else if (a == "--list") list_only = true;
-    else usage("unknown option " + a);
+    else p.unknown();
   }
   if (experiment.empty()) experiment = std::string(MAPNBV_CONFIG_DIR) + "/benchmark.yaml";
 

@@ -7,25 +7,31 @@
 #include <string>
 #include <vector>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/common/errors.h"
 #include "mapnbv/sim/mesh_io.h"
 #include "mapnbv/sim/surface_sampling.h"
 
 using namespace mapnbv;
 
+namespace {
+const char* kUsage =
+    "usage: mapnbv_mesh_info [--up-axis x|y|z|-x|-y|-z] [--size METRES (20)] MESH...\n"
+    "Loads meshes as the simulator would: triangles, placed size, area, exterior surface fraction.\n";
+}  // namespace
+
 int main(int argc, char** argv) {
   MeshPlacement placement;
   placement.size = 20.0;
   std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--up-axis") && i + 1 < argc) placement.up_axis = argv[++i];
-    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) placement.size = std::atof(argv[++i]);
-    else files.push_back(argv[i]);
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    if (p.flag() == "--up-axis") placement.up_axis = p.value();
+    else if (p.flag() == "--size") placement.size = p.doubleIn(0.0, 1e6);
+    else if (p.positional()) files.push_back(p.flag());
+    else p.unknown();
   }
-  if (files.empty()) {
-    std::fprintf(stderr, "usage: %s [--up-axis x|y|z|-x|-y|-z] [--size METRES] MESH...\n", argv[0]);
-    return 2;
-  }
+  if (files.empty()) p.fail("at least one MESH is required");
   int failures = 0;
   std::printf("%-60s %9s %24s %10s %9s\n", "mesh", "triangles", "size x/y/z (m)", "area m^2", "exterior");
   for (const auto& f : files) {

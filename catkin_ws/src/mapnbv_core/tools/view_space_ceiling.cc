@@ -16,6 +16,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "mapnbv/common/command_line.h"
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/planning/frontier.h"
@@ -26,6 +27,13 @@
 using namespace mapnbv;
 
 namespace {
+const char* kUsage =
+    "usage: mapnbv_view_space_ceiling [--scene config/default_scene.yaml] [--mesh FILE --up-axis z --size 20]\n"
+    "  [--view-spaces paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched]\n"
+    "  [--csv OUT.csv]\n"
+    "The coverage all candidate views of a view space can reach with the ground truth as prediction,\n"
+    "and the greedy cover curve (prints figures).\n";
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -68,18 +76,16 @@ std::vector<int> covered(const PointCloud& gt, const PointCloud& cloud, double r
 int main(int argc, char** argv) {
   std::string scene = MAPNBV_CONFIG_DIR "/default_scene.yaml", mesh, up_axis, spaces = "paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched", csv_path;
   double size = -1.0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--scene") scene = v;
-    else if (a == "--mesh") mesh = v;
-    else if (a == "--up-axis") up_axis = v;
-    else if (a == "--size") size = std::atof(v.c_str());
-    else if (a == "--view-spaces") spaces = v;
-    else if (a == "--csv") csv_path = v;
-    else {
-      std::fprintf(stderr, "unknown option %s (see the header of tools/view_space_ceiling.cc)\n", a.c_str());
-      return 2;
-    }
+  cli::Parser p(argc, argv, kUsage);
+  while (p.next()) {
+    const std::string& a = p.flag();
+    if (a == "--scene") scene = p.value();
+    else if (a == "--mesh") mesh = p.value();
+    else if (a == "--up-axis") up_axis = p.value();
+    else if (a == "--size") size = p.doubleIn(0.0, 1e6);
+    else if (a == "--view-spaces") spaces = p.value();
+    else if (a == "--csv") csv_path = p.value();
+    else p.unknown();
   }
   try {
     SimulatorConfig sc = SimulatorConfig::fromFile(scene);

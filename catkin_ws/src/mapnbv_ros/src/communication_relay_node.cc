@@ -296,7 +296,15 @@ class CommunicationRelay {
 
 }  // namespace
 
+namespace {
+const char* kUsage =
+    "usage: rosrun mapnbv_ros communication_relay [ROS remaps] (parameters: ~num_robots, ~range, ~loss,\n"
+    "  ~latency, ~seed, ~partitions, ~partition_clock, ~channels, ~stats_period, ~world_frame, ~marker_scale)\n"
+    "Simulation relay of robot-to-robot messages inside communication subgraphs (config/relay.yaml).\n";
+}  // namespace
+
 int main(int argc, char** argv) {
+  mapnbv_ros::handleNodeCommandLine(argc, argv, kUsage);
   ros::init(argc, argv, "communication_relay");
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<CommunicationRelay> relay;

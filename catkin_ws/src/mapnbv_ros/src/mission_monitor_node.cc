@@ -312,7 +312,15 @@ class MissionMonitor {
 
 }  // namespace
 
+namespace {
+const char* kUsage =
+    "usage: rosrun mapnbv_ros mission_monitor [ROS remaps] (parameters: ~num_robots, ~results_dir,\n"
+    "  ~voxel_size_ratio, ~coverage_threshold_ratio, ~mission_timeout, ~lost_timeout, ~planner_config, ~title)\n"
+    "Scores the team's reconstruction every round and writes metrics.csv and summary.md (config/mission.yaml).\n";
+}  // namespace
+
 int main(int argc, char** argv) {
+  mapnbv_ros::handleNodeCommandLine(argc, argv, kUsage);
   ros::init(argc, argv, "mission_monitor");
   ros::NodeHandle nh, pnh("~");
   ros::AsyncSpinner spinner(2);

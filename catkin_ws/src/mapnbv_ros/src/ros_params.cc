@@ -1,5 +1,7 @@
 #include "mapnbv_ros/ros_params.h"
 
+#include "mapnbv/common/command_line.h"
+
 namespace mapnbv_ros {
 
 YAML::Node toYaml(const XmlRpc::XmlRpcValue& value_in) {
@@ -31,6 +33,12 @@ YAML::Node privateParams(const ros::NodeHandle& private_nh) {
 
 mapnbv::ConfigReader paramReader(const ros::NodeHandle& private_nh) {
   return mapnbv::ConfigReader(privateParams(private_nh), "ROS parameters " + private_nh.getNamespace());
+}
+
+void handleNodeCommandLine(int argc, char** argv, const char* usage) {
+  mapnbv::cli::Parser p(argc, argv, usage);
+  while (p.next())
+    if (!p.positional() && p.flag().find(":=") == std::string::npos) p.unknown();
 }
 
 }  // namespace mapnbv_ros

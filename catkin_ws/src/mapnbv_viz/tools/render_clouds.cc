@@ -20,10 +20,13 @@ using namespace mapnbv;
 using namespace mapnbv::viz;
 
 namespace {
+const char* kUsage =
+    "usage: mapnbv_render_clouds FILE... --out OUT_DIR [--views iso,top] [--size 800x600] [--ground HEIGHT]\n"
+    "  [--title TEXT]\n"
+    "Draws PLY/PCD clouds offscreen (OSMesa), one palette colour each, to OUT_DIR/<view>.png.\n";
+
 int usage(const std::string& what) {
-  std::cerr << "mapnbv_render_clouds: " << what
-            << "\nusage: mapnbv_render_clouds FILE... --out OUT_DIR [--views iso,top] [--size 800x600] "
-               "[--ground HEIGHT] [--title TEXT]\n";
+  std::cerr << "mapnbv_render_clouds: " << what << "\n" << kUsage;
   return 2;
 }
 }  // namespace
@@ -38,7 +41,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     auto next = [&](std::string* v) { return i + 1 < argc ? (*v = argv[++i], true) : false; };
     std::string v;
-    if (a == "--out") {
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--out") {
       if (!next(&out)) return usage("--out needs a folder");
     } else if (a == "--views") {
       if (!next(&views)) return usage("--views needs a list, e.g. iso,top");

@@ -19,4 +19,8 @@ YAML::Node privateParams(const ros::NodeHandle& private_nh);
 // A reader over the private parameters, named after the node for error messages.
 mapnbv::ConfigReader paramReader(const ros::NodeHandle& private_nh);
 
+// Before ros::init: -h/--help prints `usage` and exits 0; any other argument starting with '-'
+// is not a ROS argument (name:=value remaps, _param:=value, __name:=...) and exits 2 with it.
+void handleNodeCommandLine(int argc, char** argv, const char* usage);
+
 }  // namespace mapnbv_ros
