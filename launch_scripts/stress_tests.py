@@ -36,10 +36,29 @@ def scenarios():
     return out
 
 
-def start_load(cores):
-    """One busy process per core, at the same priority as the tests."""
+def start_load(cores, command=None):
+    """One busy process per core, at the same priority as the tests; or `command` (a shell
+    command that keeps every core busy itself, e.g. the completion network's training)."""
+    if command:
+        return [subprocess.Popen(["bash", "-c", command], start_new_session=True)]
     return [subprocess.Popen(["/usr/bin/python3", "-c", "while True: pass"], start_new_session=True)
             for _ in range(cores)]
+
+
+def stop_load(procs, grace=120.0):
+    """SIGTERM (a training run saves its checkpoint on it), SIGKILL after `grace` seconds."""
+    for p in procs:
+        try:
+            os.killpg(p.pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+    deadline = time.time() + grace
+    for p in procs:
+        try:
+            p.wait(max(0.0, deadline - time.time()))
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
 
 
 def run_once(cmd, timeout, log_path):
@@ -74,6 +93,8 @@ def main():
     ap.add_argument("runs", type=int, help="runs per scenario")
     ap.add_argument("scenario", nargs="*", help="scenario names (default: all); see --list")
     ap.add_argument("--load", action="store_true", help="keep every core busy with a background load")
+    ap.add_argument("--load-command", default="", help="with --load: this shell command is the load (it must keep "
+                    "every core busy; default: one busy loop per core)")
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per run (default 900)")
     ap.add_argument("--logs", default=os.path.join(REPO, ".ros_home", "stress"), help="one log per run")
     ap.add_argument("--list", action="store_true", help="print the scenario names and exit")
@@ -89,7 +110,9 @@ def main():
         ap.error("unknown scenarios %s (known: %s)" % (", ".join(unknown), ", ".join(known)))
     names = a.scenario or list(known)
     os.makedirs(a.logs, exist_ok=True)
-    load = start_load(os.cpu_count() or 2) if a.load else []
+    load = start_load(os.cpu_count() or 2, a.load_command) if a.load else []
+    if a.load:
+        print("load: %s" % (a.load_command or "%d busy loops" % (os.cpu_count() or 2)), flush=True)
     results = {n: [] for n in names}
     t_start = time.time()
     try:
@@ -104,9 +127,7 @@ def main():
                          "" if ok else ": " + why + " (log " + log + ")", passed, len(results[n]),
                          (time.time() - t_start) / 60), flush=True)
     finally:
-        for p in load:
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+        stop_load(load)
     print("\n%s, %d runs each, %.0f min:" % ("loaded (every core busy)" if a.load else "quiet", a.runs,
                                             (time.time() - t_start) / 60))
     print("| scenario | passed | mean s | failures |\n|---|---|---|---|")

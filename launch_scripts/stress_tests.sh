@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every rostest and command-line scenario (tests/<name>/) N times, one at a time, and prints
 # pass counts per scenario; a run that leaves any process behind fails. Usage:
-#   stress_tests.sh N [--load] [--timeout S] [scenario...]     (--list: the scenario names)
-# --load keeps every core busy with a background load meanwhile. Builds first (with the tests);
+#   stress_tests.sh N [--load [--load-command CMD]] [--timeout S] [scenario...]   (--list: the names)
+# --load keeps every core busy with a background load meanwhile: one busy loop per core, or CMD. Builds first (with the tests);
 # one log per run in .ros_home/stress/. Exit status 1 if any run failed.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"

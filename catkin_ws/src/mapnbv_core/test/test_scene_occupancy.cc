@@ -35,6 +35,23 @@ TEST(SceneOccupancy, BinaryRoundTripKeepsStates) {
   EXPECT_EQ(back->query({-3, -3, -3}), Occupancy::kUnknown);
 }
 
+TEST(SceneOccupancy, TheOrderOfObservationsDoesNotChangeTheMap) {
+  // A wall seen many times from one place, then a robot crossing in front of it: with clamped
+  // log-odds the last observations would decide; here the map is the same in either order.
+  PointCloud wall;
+  for (float y = -1.f; y <= 1.f; y += 0.1f) wall.emplace_back(3.f, y, 0.05f);
+  PointCloud through;  // a later view that sees the cells in front of the wall as a hit
+  for (float y = -1.f; y <= 1.f; y += 0.1f) through.emplace_back(2.f, y, 0.05f);
+  SceneOccupancy a(0.1), b(0.1);
+  const Eigen::Vector3d o(0.05, 0.05, 0.05);
+  for (int k = 0; k < 12; ++k) a.insertScan(o, wall);
+  for (int k = 0; k < 3; ++k) a.insertScan(o, through);
+  for (int k = 0; k < 3; ++k) b.insertScan(o, through);
+  for (int k = 0; k < 12; ++k) b.insertScan(o, wall);
+  for (double x = 0.05; x < 3.5; x += 0.1)
+    for (double y = -1.05; y < 1.1; y += 0.1) EXPECT_EQ(a.query({x, y, 0.05}), b.query({x, y, 0.05})) << x << " " << y;
+}
+
 #include "mapnbv/mapping/observation_fusion.h"
 
 TEST(SceneOccupancy, MalformedBinaryIsRejectedBeforeOctoMapReadsIt) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #include <limits>
@@ -78,4 +79,23 @@ TEST(PointCloudIo, PlyAndPcdRoundTrip) {
     for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_TRUE(back[i].isApprox(pts[i], 1e-6)) << f;
   }
   EXPECT_THROW(readPointCloud(dir + "/missing.ply"), InputError);
+}
+
+TEST(VoxelCloud, TheMeanDoesNotDependOnTheOrderOfInsertion) {
+  // Floating-point sums depend on their order; the fixed-point ones must not.
+  PointCloud pts;
+  unsigned s = 11;
+  auto rnd = [&s] { s = s * 1103515245u + 12345u; return ((s >> 8) & 0xFFFF) / 65535.0f; };
+  for (int i = 0; i < 5000; ++i) pts.emplace_back(3.f * rnd() - 1.f, 2.f * rnd(), 1000.f + rnd());
+  VoxelCloud a(0.2), b(0.2);
+  a.insert(pts);
+  std::reverse(pts.begin(), pts.end());
+  b.insert(pts);
+  const PointCloud pa = a.points(), pb = b.points();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_EQ(pa[i], pb[i]) << i;
+  // and the mean is still the mean
+  VoxelCloud c(1.0);
+  c.insert(PointCloud{{0.1f, 0.2f, 0.3f}, {0.3f, 0.4f, 0.5f}});
+  EXPECT_TRUE(c.points()[0].isApprox(Point(0.2f, 0.3f, 0.4f), 1e-5f));
 }

@@ -12,6 +12,11 @@ namespace mapnbv {
 SceneOccupancy::SceneOccupancy(double resolution, double max_range)
     : tree_(new octomap::OcTree(resolution)), max_range_(max_range) {
   if (!(resolution > 0.0)) throw std::invalid_argument("SceneOccupancy: resolution must be positive");
+  // No clamping: log-odds updates then commute, so the map is the same whatever order the team's
+  // observations arrive in (a robot's own capture and a neighbour's come in either order; with
+  // OctoMap's default clamping the order changed free space, paths and gains between runs).
+  tree_->setClampingThresMin(0.0);
+  tree_->setClampingThresMax(1.0);
 }
 
 void SceneOccupancy::insertScan(const Eigen::Vector3d& origin, const PointCloud& hits, const PointCloud& free_ends) {

@@ -20,10 +20,18 @@ Point VoxelCloud::centreOf(const VoxelKey& k) const {
   return ((k.cast<double>().array() + 0.5) * voxel_size_).matrix().cast<float>();
 }
 
+namespace {
+constexpr double kFixedPointScale = 1048576.0;  // 2^20 steps per voxel
+}  // namespace
+
 std::size_t VoxelCloud::insert(const Point& p) {
   if (!p.allFinite()) return 0;
-  Cell& c = voxels_[keyOf(p)];
-  c.sum += p.cast<double>();
+  const VoxelKey k = keyOf(p);
+  Cell& c = voxels_[k];
+  for (int i = 0; i < 3; ++i) {
+    const double offset = (static_cast<double>(p[i]) - k[i] * voxel_size_) / voxel_size_;  // [0, 1)
+    c.sum[i] += std::llround(std::clamp(offset, 0.0, 1.0) * kFixedPointScale);
+  }
   return ++c.count == 1 ? 1 : 0;
 }
 
@@ -44,7 +52,13 @@ PointCloud VoxelCloud::points() const {
   });
   PointCloud out;
   out.reserve(cells.size());
-  for (const auto& c : cells) out.push_back((c.second->sum / c.second->count).cast<float>());
+  for (const auto& c : cells) {
+    Point p;
+    for (int i = 0; i < 3; ++i)
+      p[i] = static_cast<float>((c.first[i] + static_cast<double>(c.second->sum[i]) / (c.second->count * kFixedPointScale)) *
+                                voxel_size_);
+    out.push_back(p);
+  }
   return out;
 }
 

@@ -35,7 +35,9 @@ class VoxelCloud {
   bool empty() const { return voxels_.empty(); }
   void clear() { voxels_.clear(); }
 
-  // One representative per voxel: the mean of the points that fell into it.
+  // One representative per voxel: the mean of the points that fell into it. The sums are in
+  // fixed point (offsets in the voxel, 2^-20 voxel units), so the mean is exactly the same
+  // whatever order the points (a team's observations) arrived in.
   PointCloud points() const;
   template <typename F>
   void forEachKey(F&& f) const {
@@ -44,7 +46,7 @@ class VoxelCloud {
 
  private:
   struct Cell {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix<std::int64_t, 3, 1> sum = Eigen::Matrix<std::int64_t, 3, 1>::Zero();
     std::uint32_t count = 0;
   };
   double voxel_size_;
