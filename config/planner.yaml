@@ -16,10 +16,14 @@ planner:
   lambda: 0.9             # gain threshold: candidates with >= lambda * max gain (authors' code)
   distance: path          # path: RRT-Connect through the OctoMap | euclidean (free-floating cameras)
   discard_free_space_predictions: true  # predicted points in known-free space are refuted: no gain
+  fallback: far_side      # no gain / nothing reachable / negligible gain on the prediction: plan again on
+                          # far_side (the observation's reflection behind itself) | principal_symmetry | mirror | none
+  fallback_min_gain: 0.01 # x observed voxels: a best gain below this counts as none
   candidates:
     type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap (candidate_views.h)
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
+    extent_percentile: 0.98   # centre, d_max and z range from this quantile of the prediction (1: the paper's max)
   visibility:
     type: hpr             # hpr (Katz et al. 2007) | zbuffer
     hpr_radius_exponent: 1.5

@@ -3,12 +3,20 @@ project(mapnbv_evaluation)
 
 # Pure Python package: make_report.py turns a benchmark results folder (rounds.csv, runs.csv,
 # optional experiment.yaml, written by the C++ batch evaluator) into REPORT.md plus figures/.
+# make_report.py is the command line; the work is in the Python package scripts/report/, which
+# the script imports from its own (real) directory.
 find_package(catkin REQUIRED)
 catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/make_report.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Installed beside the script (the devel-space relay runs the source file, which finds
+# scripts/report/ next to it).
+install(DIRECTORY scripts/report
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  FILES_MATCHING PATTERN "*.py"
+  PATTERN "__pycache__" EXCLUDE)
 
 if(CATKIN_ENABLE_TESTING)
   # Plain unittest suite (numpy + matplotlib, no nose / pytest needed); it writes its own JUnit XML.

@@ -43,47 +43,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mapnbv/common/command_line.h"
+#include "evaluate_job.h"
 #include "mapnbv/evaluation/mission_runner.h"
+#include "mapnbv/evaluation/object_manifest.h"
 #include "mapnbv/mapping/point_cloud_io.h"
 
 using namespace mapnbv;
 namespace fs = std::filesystem;
+using namespace mapnbv::evaluate;
 
 namespace {
-
-const char* kRoundsHeader =
-    "object,class,source,strategy,team_size,seed,robot_id,round,status,robot_points_seen,team_points_seen,cd_l2,"
-    "coverage,distance_flown,planning_ms,assignment_ms,bytes_sent,gain,view_index,subgraph_size";
-const char* kRunsHeader =
-    "object,class,source,strategy,team_size,seed,rounds,team_points_seen,cd_l2,coverage,distance_flown_total,"
-    "distance_flown_max,planning_ms_mean,assignment_ms_mean,assignment_optimal,bytes_sent_total,wall_s";
-
-struct ObjectSpec {
-  std::string id, cls, source, mesh, up_axis = "z";
-  double size = 20.0;  // > 0: longest side scaled to this (metres); 0: file units times `scale`
-  double scale = 1.0;
-};
-
-struct StrategySpec {
-  std::string name;  // label in the tables (default: the type)
-  YAML::Node node;   // type + strategy keys (+ predictor override)
-};
-
-struct Job {
-  ObjectSpec object;
-  StrategySpec strategy;
-  int team_size = 2;
-  int seed = 1;
-  std::string stem;  // runs/<object>/<strategy>_n<k>_s<seed>
-};
-
-struct Settings {
-  std::string scene, config_dir, model, motion_mode, title;
-  double comm_range = 0.0;
-  int max_iterations = -1;
-  int threads_per_job = 1;
-  bool trace = false;
-};
 
 const char* kUsage =
     "usage: mapnbv_evaluate [--experiment config/benchmark.yaml] [--out DIR] [--jobs N]\n"
@@ -121,218 +90,32 @@ double parseDouble(const std::string& what, const std::string& s) {
   return v;
 }
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-bool isMeshFile(const fs::path& p) {
-  static const std::set<std::string> ext = {".obj", ".ply", ".stl", ".off", ".ac", ".dae", ".3ds", ".fbx", ".gltf", ".glb"};
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), ::tolower);
-  return ext.count(e) > 0;
-}
-
-// Objects of one `objects:` entry (a manifest written by our data scripts, or a mesh folder).
+// Objects of one `objects:` entry (a manifest written by our data scripts, or a mesh folder),
+// with the entry's size or scale, filtered by class and count per class.
 std::vector<ObjectSpec> readObjectSource(const std::string& path, const std::string& where, const std::string& up_axis,
                                          double size, double scale, int per_class, const std::string& only_class,
                                          const std::string& source_name) {
-  std::vector<ObjectSpec> out;
-  if (!fs::exists(path))
-    throw InputError(where, "'" + path + "' does not exist (generate the data first: see models_onnx/DATA.md)");
-  const std::string source = !source_name.empty() ? source_name : fs::path(path).parent_path().filename().string();
-  if (fs::is_directory(path)) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::recursive_directory_iterator(path))
-      if (e.is_regular_file() && isMeshFile(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(where, "folder '" + path + "' holds no mesh files (obj, ply, stl, off, ac, dae, ...)");
-    for (const auto& f : files) {
-      ObjectSpec o;
-      o.id = f.stem().string();
-      o.cls = only_class.empty() ? f.parent_path().filename().string() : only_class;
-      o.source = fs::path(path).filename().string();
-      o.mesh = fs::absolute(f).string();
-      o.up_axis = up_axis;
-      o.size = size;
-      o.scale = scale;
-      out.push_back(o);
-    }
-  } else {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path);
-    } catch (const YAML::Exception& e) {
-      throw InputError(path, std::string("not valid YAML: ") + e.what());
-    }
-    if (!root["objects"] || !root["objects"].IsSequence()) throw InputError(path, "expected an 'objects:' list (a mesh manifest)");
-    const fs::path dir = fs::absolute(path).parent_path();
-    for (std::size_t i = 0; i < root["objects"].size(); ++i) {
-      const YAML::Node n = root["objects"][i];
-      const std::string at = path + ":objects[" + std::to_string(i) + "]";
-      if (!n["file"]) throw InputError(at, "missing 'file'");
-      ObjectSpec o;
-      o.mesh = (dir / n["file"].as<std::string>()).string();
-      o.id = n["id"] ? n["id"].as<std::string>() : fs::path(o.mesh).stem().string();
-      o.cls = n["class"] ? n["class"].as<std::string>() : "unknown";
-      o.up_axis = n["up_axis"] ? n["up_axis"].as<std::string>() : up_axis;
-      o.source = source;
-      o.size = size;
-      o.scale = scale;
-      out.push_back(o);
-    }
-  }
+  const bool folder = fs::is_directory(path);
+  const std::string source = !source_name.empty() ? source_name
+                             : folder             ? fs::path(path).filename().string()
+                                                  : fs::path(path).parent_path().filename().string();
   std::vector<ObjectSpec> kept;
   std::map<std::string, int> count;
-  for (const auto& o : out) {
-    if (!only_class.empty() && o.cls != only_class && fs::is_regular_file(path)) continue;
-    if (per_class > 0 && count[o.cls] >= per_class) continue;
-    ++count[o.cls];
+  for (const ManifestObject& m : readObjects(path, where, up_axis, folder ? only_class : "")) {
+    if (!only_class.empty() && m.cls != only_class) continue;
+    if (per_class > 0 && count[m.cls] >= per_class) continue;
+    ++count[m.cls];
+    ObjectSpec o;
+    o.id = m.id;
+    o.cls = m.cls;
+    o.source = source;
+    o.mesh = m.file;
+    o.up_axis = m.up_axis;
+    o.size = size;
+    o.scale = scale;
     kept.push_back(o);
   }
   return kept;
-}
-
-std::string jobStem(const Job& j) {
-  return "runs/" + j.object.id + "/" + j.strategy.name + "_n" + std::to_string(j.team_size) + "_s" + std::to_string(j.seed);
-}
-
-void writeJobFile(const fs::path& path, const Job& j, const Settings& s) {
-  YAML::Emitter e;
-  e << YAML::BeginMap;
-  e << YAML::Key << "object" << YAML::Value << YAML::BeginMap << YAML::Key << "id" << YAML::Value << j.object.id
-    << YAML::Key << "class" << YAML::Value << j.object.cls << YAML::Key << "source" << YAML::Value << j.object.source
-    << YAML::Key << "mesh" << YAML::Value << j.object.mesh << YAML::Key << "up_axis" << YAML::Value << j.object.up_axis
-    << YAML::Key << "size" << YAML::Value << j.object.size << YAML::Key << "scale" << YAML::Value << j.object.scale
-    << YAML::EndMap;
-  e << YAML::Key << "strategy_name" << YAML::Value << j.strategy.name;
-  e << YAML::Key << "strategy" << YAML::Value << j.strategy.node;
-  e << YAML::Key << "team_size" << YAML::Value << j.team_size << YAML::Key << "seed" << YAML::Value << j.seed;
-  e << YAML::Key << "scene" << YAML::Value << s.scene << YAML::Key << "config_dir" << YAML::Value << s.config_dir
-    << YAML::Key << "model" << YAML::Value << s.model << YAML::Key << "motion_mode" << YAML::Value << s.motion_mode
-    << YAML::Key << "comm_range" << YAML::Value << s.comm_range << YAML::Key << "max_iterations" << YAML::Value
-    << s.max_iterations << YAML::Key << "threads" << YAML::Value << s.threads_per_job << YAML::Key << "trace"
-    << YAML::Value << s.trace;
-  e << YAML::EndMap;
-  std::ofstream(path) << e.c_str() << "\n";
-}
-
-// Builds the mission of a job: the base scene with the job's object as target.
-MissionConfig missionOf(const YAML::Node& job, const std::string& job_path) {
-  MissionConfig mc = MissionConfig::fromConfigDir(job["scene"].as<std::string>(), job["config_dir"].as<std::string>());
-  const YAML::Node o = job["object"];
-  mc.sim.scene.target.mesh = o["mesh"].as<std::string>();
-  mc.sim.scene.target.placement.up_axis = o["up_axis"].as<std::string>();
-  mc.sim.scene.target.placement.size = o["size"].as<double>();
-  mc.sim.scene.target.placement.scale = o["scale"].as<double>();
-  mc.sim.num_robots = job["team_size"].as<int>();
-  mc.sim.seed = job["seed"].as<std::uint64_t>();
-  mc.sim.motion_mode = job["motion_mode"].as<std::string>();
-  const int threads = job["threads"].as<int>();
-  mc.sim.render_threads = threads;
-  mc.comm_range = job["comm_range"].as<double>();
-  const int max_iterations = job["max_iterations"].as<int>();
-  if (max_iterations > 0) mc.stopping.max_iterations = max_iterations;
-  // The strategy map: type, its own keys, and an optional predictor override.
-  YAML::Node sn = YAML::Clone(job["strategy"]);
-  if (sn["predictor"]) {
-    mc.strategy.predictor.type = sn["predictor"].as<std::string>();
-    sn.remove("predictor");
-  }
-  ConfigReader r(sn, job_path + ":strategy");
-  mc.strategy.readStrategyKeys(r);
-  r.rejectUnknownKeys();
-  mc.strategy.predictor.model_path = job["model"].as<std::string>();
-  mc.strategy.predictor.threads = threads;
-  mc.strategy.planner.threads = threads;
-  if (job["trace"] && job["trace"].as<bool>()) {
-    const std::string stem = job_path.substr(0, job_path.size() - std::string(".job.yaml").size());
-    mc.trace_dir = stem + ".trace";
-    mc.trace_label = o["id"].as<std::string>();
-  }
-  return mc;
-}
-
-// Worker: one mission, results written next to the job file (atomically, by rename).
-int runJob(const std::string& job_path) {
-  const auto t0 = std::chrono::steady_clock::now();
-  YAML::Node job;
-  try {
-    job = YAML::LoadFile(job_path);
-  } catch (const YAML::Exception& e) {
-    std::fprintf(stderr, "%s: not valid YAML: %s\n", job_path.c_str(), e.what());
-    return 1;
-  }
-  try {
-    const MissionConfig mc = missionOf(job, job_path);
-    const std::string stem = job_path.substr(0, job_path.size() - std::string(".job.yaml").size());
-    const YAML::Node o = job["object"];
-    const std::string prefix = csvField(o["id"].as<std::string>()) + "," + csvField(o["class"].as<std::string>()) + "," +
-                               csvField(o["source"].as<std::string>()) + "," + csvField(job["strategy_name"].as<std::string>()) +
-                               "," + std::to_string(mc.sim.num_robots) + "," + std::to_string(mc.sim.seed);
-    std::printf("mission: %s (%s), strategy %s, %d robots, seed %llu, %s mode\n", o["id"].as<std::string>().c_str(),
-                mc.sim.scene.target.mesh.c_str(), job["strategy_name"].as<std::string>().c_str(), mc.sim.num_robots,
-                static_cast<unsigned long long>(mc.sim.seed), mc.sim.motion_mode.c_str());
-    MissionRunner runner(mc);
-    std::ofstream rounds(stem + ".rounds.csv.tmp");
-    rounds << kRoundsHeader << "\n";
-    const auto records = runner.run([&](const RoundRecord& r) {
-      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %6.0f ms\n",
-                  r.round, r.robot, r.status.c_str(), r.robot_points, r.team.points_seen, r.team.coverage, r.team.cd_l2,
-                  r.distance_flown, r.planning_ms);
-      std::fflush(stdout);
-      rounds << prefix << "," << r.robot << "," << r.round << "," << r.status << "," << r.robot_points << ","
-             << r.team.points_seen << "," << r.team.cd_l2 << "," << r.team.coverage << "," << r.distance_flown << ","
-             << r.planning_ms << "," << r.assignment_ms << "," << r.bytes_sent << "," << r.gain << "," << r.view_index
-             << "," << r.subgraph_size << "\n";
-    }, progressPrinter(mc.stopping.max_iterations));
-    rounds.close();
-    // Summary of the mission at stop.
-    std::set<int> decided_rounds;
-    std::map<int, double> round_ms;
-    std::map<int, double> flown;
-    std::map<int, std::size_t> bytes;
-    double planning_sum = 0.0;
-    int decisions = 0;
-    bool optimal = true;
-    for (const auto& r : records) {
-      flown[r.robot] = r.distance_flown;
-      bytes[r.robot] = r.bytes_sent;
-      if (r.status == "stopped") continue;
-      decided_rounds.insert(r.round);
-      round_ms[r.round] = std::max(round_ms[r.round], r.assignment_ms);  // groups decide in parallel
-      planning_sum += r.planning_ms;
-      ++decisions;
-      optimal = optimal && r.assignment_optimal;
-    }
-    double flown_total = 0.0, flown_max = 0.0, assign_sum = 0.0;
-    std::size_t bytes_total = 0;
-    for (const auto& kv : flown) flown_total += kv.second, flown_max = std::max(flown_max, kv.second);
-    for (const auto& kv : bytes) bytes_total += kv.second;
-    for (const auto& kv : round_ms) assign_sum += kv.second;
-    const auto& last = records.back().team;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::string type = job["strategy"]["type"].as<std::string>();
-    {
-      std::ofstream run(stem + ".run.csv.tmp");
-      run << kRunsHeader << "\n"
-          << prefix << "," << decided_rounds.size() << "," << last.points_seen << "," << last.cd_l2 << "," << last.coverage
-          << "," << flown_total << "," << flown_max << "," << (decisions ? planning_sum / decisions : 0.0) << ","
-          << (round_ms.empty() ? 0.0 : assign_sum / round_ms.size()) << ","
-          << (type == "centralized_optimal" ? (optimal ? "1" : "0") : "") << "," << bytes_total << "," << wall << "\n";
-    }
-    writePly(stem + ".ply", runner.teamCloud());
-    fs::rename(stem + ".rounds.csv.tmp", stem + ".rounds.csv");
-    fs::rename(stem + ".run.csv.tmp", stem + ".run.csv");  // last: its presence marks the run done
-    std::printf("final: %zu points seen, CD-l2 %.5f m^2, coverage %.3f, %zu rounds, %.1f s\n", last.points_seen, last.cd_l2,
-                last.coverage, decided_rounds.size(), wall);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mapnbv_evaluate: %s: %s\n", job_path.c_str(), e.what());
-    return 1;
-  }
-  return 0;
 }
 
 std::string formatDuration(double s) {
@@ -344,27 +127,6 @@ std::string formatDuration(double s) {
 }
 
 // Second line of a run.csv (the data row).
-std::string readRunRow(const fs::path& p) {
-  std::ifstream in(p);
-  std::string header, row;
-  std::getline(in, header);
-  std::getline(in, row);
-  return row;
-}
-
-std::vector<std::string> splitCsv(const std::string& row) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : row) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.push_back(cur), cur.clear();
-    else cur += c;
-  }
-  out.push_back(cur);
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -415,6 +177,7 @@ int main(int argc, char** argv) {
     settings.scene = fs::weakly_canonical(r.resolvePath(scene)).string();
     settings.config_dir = fs::weakly_canonical(r.resolvePath(config_dir)).string();
     settings.model = model.empty() ? std::string(MAPNBV_DEFAULT_MODEL) : r.resolvePath(model);
+    settings.commit = sourceCommit();
     if (out_dir.empty()) out_dir = r.resolvePath(output);
     settings.trace = settings_trace;
     settings.motion_mode = "fly";
@@ -663,6 +426,7 @@ int main(int argc, char** argv) {
       list.push_back(n);
     }
     r["objects_resolved"] = list;
+    r["commit"] = settings.commit;  // of this merge; runs.csv has each run's own
     YAML::Emitter e;
     e << r;
     std::ofstream(out / "experiment.yaml") << "# as run by mapnbv_evaluate (objects resolved)\n" << e.c_str() << "\n";

@@ -55,13 +55,60 @@ const char* kUsage =
     "  [--config-dir config] [--scene config/default_scene.yaml] [--out DIR]\n"
     "Methods: none (the observation), mirror, principal_symmetry, network_raw (the network's output\n"
     "alone), network (as the planner uses it); each with the filter of config/prediction.yaml, and\n"
-    "every prediction minus its points in known-free space. See models_onnx/MODEL.md.\n";
+    "every prediction minus its points in known-free space. A method may change its filter, e.g.\n"
+    "network:max_error=0.05:extent_margin=0.3 (keys of prediction.yaml's filter); predictions of one\n"
+    "type are made once per sample and filtered for each such method. See models_onnx/MODEL.md.\n";
+
+// One column of the tables: a predictor type, and changes to its filter.
+struct Method {
+  std::string label, type;
+  bool raw = false;  // network_raw: the network's output alone
+  std::vector<std::pair<std::string, double>> filter;
+};
+
+Method parseMethod(const std::string& spec, cli::Parser& p) {
+  static const std::vector<std::string> known = {"none", "mirror", "principal_symmetry", "network_raw", "network"};
+  static const std::vector<std::string> keys = {"observed_radius", "max_error", "outlier_neighbours", "outlier_factor",
+                                                "extent_margin"};
+  Method m;
+  m.label = spec;
+  std::stringstream ss(spec);
+  std::string item;
+  std::getline(ss, m.type, ':');
+  if (std::find(known.begin(), known.end(), m.type) == known.end())
+    p.fail("--methods: unknown method '" + m.type + "' (none, mirror, principal_symmetry, network_raw, network)");
+  m.raw = m.type == "network_raw";
+  if (m.raw) m.type = "network";
+  while (std::getline(ss, item, ':')) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      p.fail("--methods: '" + item + "' in '" + spec + "': expected KEY=VALUE with KEY one of observed_radius, "
+             "max_error, outlier_neighbours, outlier_factor, extent_margin");
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str() + eq + 1, &end);
+    if (*end || !std::isfinite(v)) p.fail("--methods: '" + item + "': expected a number");
+    m.filter.push_back({key, v});
+  }
+  return m;
+}
+
+void applyFilter(const Method& m, PredictionFilterConfig* f) {
+  if (m.raw) f->enabled = false;
+  for (const auto& [k, v] : m.filter) {
+    if (k == "observed_radius") f->observed_radius = v;
+    else if (k == "max_error") f->max_error = v;
+    else if (k == "outlier_neighbours") f->outlier_neighbours = static_cast<int>(v);
+    else if (k == "outlier_factor") f->outlier_factor = v;
+    else if (k == "extent_margin") f->extent_margin = v;
+  }
+}
 
 struct Options {
   std::vector<std::string> manifests;
   std::string split = "all", source, out = "completion_eval", model;
   std::string config_dir = MAPNBV_CONFIG_DIR, scene = std::string(MAPNBV_CONFIG_DIR) + "/default_scene.yaml";
-  std::vector<std::string> methods = {"none", "mirror", "principal_symmetry", "network_raw", "network"};
+  std::vector<Method> methods;
   int samples = 2, per_class = 0;
   double size = 20.0, noise = 0.01, val_fraction = 0.15;
   std::uint64_t seed = 1, split_seed = 1;
@@ -86,7 +133,10 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--split") o.split = p.value();
     else if (a == "--source") o.source = p.value();
     else if (a == "--per-class") o.per_class = p.intIn(0, 1000000);
-    else if (a == "--methods") o.methods = splitList(p.value());
+    else if (a == "--methods") {
+      o.methods.clear();
+      for (const auto& m : splitList(p.value())) o.methods.push_back(parseMethod(m, p));
+    }
     else if (a == "--model") o.model = p.value();
     else if (a == "--samples") o.samples = p.intIn(1, 1000);
     else if (a == "--size") o.size = p.doubleIn(0.01, 10000.0);
@@ -101,11 +151,10 @@ Options parseArgs(int argc, char** argv) {
   }
   if (o.manifests.empty()) p.fail("at least one --manifest FILE is required");
   if (o.split != "val" && o.split != "train" && o.split != "all") p.fail("--split: expected val, train or all");
-  static const std::vector<std::string> known = {"none", "mirror", "principal_symmetry", "network_raw", "network"};
-  for (const auto& m : o.methods)
-    if (std::find(known.begin(), known.end(), m) == known.end())
-      p.fail("--methods: unknown method '" + m + "' (none, mirror, principal_symmetry, network_raw, network)");
-  if (std::find(o.methods.begin(), o.methods.end(), "none") == o.methods.end()) o.methods.insert(o.methods.begin(), "none");
+  if (o.methods.empty())
+    for (const char* m : {"none", "mirror", "principal_symmetry", "network_raw", "network"}) o.methods.push_back(parseMethod(m, p));
+  if (std::none_of(o.methods.begin(), o.methods.end(), [](const Method& m) { return m.label == "none"; }))
+    o.methods.insert(o.methods.begin(), parseMethod("none", p));
   return o;
 }
 
@@ -172,7 +221,8 @@ void writeSummary(const Options& opt, const AccMap& acc, int objects, int argc, 
       << "| method | objects | change in CD_sym | better | CD gt->cloud | CD cloud->gt | F-score | F better | precision | recall "
          "| added MSD | observation MSD | added / observation MSD | ms |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& m : opt.methods) {
+    for (const auto& method : opt.methods) {
+      const std::string& m = method.label;
       std::vector<double> change, ratio;
       int better = 0, f_better = 0, n = 0;
       double g2c = 0, c2g = 0, f = 0, prec = 0, rec = 0, msd = 0, obs = 0, ms = 0;
@@ -245,15 +295,17 @@ int main(int argc, char** argv) {
   FusionConfig fc = mc.fusion;
   fc.object_size = opt.size;
   const double voxel = fc.effectiveVoxelSize();
-  std::map<std::string, std::unique_ptr<Predictor>> predictors;
+  std::map<std::string, std::unique_ptr<Predictor>> predictors;  // by type: one raw prediction per sample
+  std::map<std::string, PredictionFilterConfig> filters;         // by method label
   try {
     for (const auto& m : opt.methods) {
       PredictorConfig pc = mc.strategy.predictor;
-      pc.type = m == "network_raw" ? "network" : m;
+      pc.type = m.type;
       if (pc.type == "network") pc.model_path = opt.model;
       pc.filter.voxel_size = voxel;
-      if (m == "network_raw") pc.filter.enabled = false;
-      predictors[m] = Predictor::create(pc);
+      applyFilter(m, &pc.filter);
+      filters[m.label] = pc.filter;
+      if (!predictors.count(m.type)) predictors[m.type] = Predictor::create(pc);
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "mapnbv_evaluate_completion: %s\n", e.what());
@@ -309,20 +361,30 @@ int main(int argc, char** argv) {
         double obs_msd = 0;
         for (float d : surface.squaredDistances(observed)) obs_msd += d;
         obs_msd /= observed.size();
-        for (const auto& m : opt.methods) {
-          const auto p0 = std::chrono::steady_clock::now();
-          PointCloud cloud;
-          try {
-            cloud = predictors[m]->predict(observed);
-          } catch (const InputError& e) {
-            std::fprintf(stderr, "mapnbv_evaluate_completion: %s %s: %s\n", o.id.c_str(), m.c_str(), e.what());
-            continue;
+        std::map<std::string, std::pair<RawPrediction, double>> raw;  // by type: prediction, ms
+        for (const auto& method : opt.methods) {
+          const std::string& m = method.label;
+          if (!raw.count(method.type)) {
+            const auto p0 = std::chrono::steady_clock::now();
+            try {
+              raw[method.type].first = predictors[method.type]->predictRaw(observed);
+            } catch (const InputError& e) {
+              std::fprintf(stderr, "mapnbv_evaluate_completion: %s %s: %s\n", o.id.c_str(), method.type.c_str(), e.what());
+              continue;
+            }
+            raw[method.type].second = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
           }
-          const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
+          const RawPrediction& r = raw[method.type].first;
+          const PredictionFilterConfig& fc_m = filters[m];
+          const auto f0 = std::chrono::steady_clock::now();
+          PointCloud cloud = fc_m.enabled ? filterPrediction(observed, r.points, r.errors.empty() ? nullptr : &r.errors, fc_m)
+                                          : r.points;
+          const double ms = raw[method.type].second +
+                            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
           // As the planner uses it: without the points its OctoMap knows to be free.
-          if (m != "network_raw") cloud = notKnownFree(cloud, fusion.occupancy());
+          if (!method.raw) cloud = notKnownFree(cloud, fusion.occupancy());
           if (cloud.empty()) continue;
-          const Score s = score(cloud, m == "network_raw" ? PointCloud{} : observed, gt, surface, tau);
+          const Score s = score(cloud, method.raw ? PointCloud{} : observed, gt, surface, tau);
           csv << o.id << ',' << o.cls << ',' << o.source << ',' << o.split << ',' << viewPatternName(patterns[pi]) << ','
               << k << ',' << idx.size() << ',' << m << ',' << observed.size() << ',' << s.points << ',' << s.added << ','
               << s.gt_to_cloud << ',' << s.cloud_to_gt << ',' << s.sym() << ',' << s.fscore << ',' << s.precision << ','

@@ -56,6 +56,7 @@ class MissionMonitor {
     p.require("results_dir", &results_dir_);
     p.get("voxel_size_ratio", &voxel_ratio_);
     p.get("coverage_threshold_ratio", &coverage_ratio_);
+    p.get("strict_threshold_ratio", &strict_ratio_);
     p.get("mission_timeout", &mission_timeout_);
     p.get("lost_timeout", &lost_timeout_);
     p.get("robot_prefix", &prefix_);
@@ -74,13 +75,15 @@ class MissionMonitor {
     p.checkRange("num_robots", num_robots_, 1, 1000);
     p.checkPositive("voxel_size_ratio", voxel_ratio_);
     p.checkPositive("coverage_threshold_ratio", coverage_ratio_);
+    p.checkPositive("strict_threshold_ratio", strict_ratio_);
     p.checkPositive("mission_timeout", mission_timeout_);
     robots_.resize(num_robots_);
     std::filesystem::create_directories(results_dir_);
     csv_.open(results_dir_ + "/metrics.csv");
     csv_ << "robot_id,round,status,sim_time,wall_time,robot_points_seen,team_points_seen,cd_l2,cd_mean,"
             "cd_l2_normalized,coverage,distance_flown,team_distance_flown,planning_ms,path_length,gain,max_gain,"
-            "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z,timeouts,fallback\n";
+            "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z,timeouts,fallback,"
+            "coverage_strict,fscore_strict,cd_l2_accuracy\n";
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
@@ -160,7 +163,7 @@ class MissionMonitor {
       ROS_WARN("mission monitor: robot %d is lost: no beacon for %.1f s (after its round %d); the mission goes on "
                "without it", i, lost_timeout_, r.last_round);
       csv_ << i << "," << r.last_round + 1 << ",lost," << r.state.header.stamp.toSec() << "," << r.lost_at
-           << ",,,,,,,,,,,,,,,,,,,,,,\n";
+           << ",,,,,,,,,,,,,,,,,,,,,,,,,\n";
       csv_.flush();
       rows_.push_back({i, r.last_round + 1, "lost", last_, 0.0, 0.0});
     }
@@ -191,7 +194,8 @@ class MissionMonitor {
       team_distance += r.state.distance_flown;
     }
     team_cloud_ = team.points();
-    last_ = mapnbv::evaluateReconstruction(ground_truth_, team_cloud_, team.size(), size, coverage_ratio_ * size);
+    last_ = mapnbv::evaluateReconstruction(ground_truth_, team_cloud_, team.size(), size, coverage_ratio_ * size,
+                                           strict_ratio_ * size);
     const auto& r = robots_[i];
     csv_ << i << "," << s.round << "," << s.status << "," << std::setprecision(6) << r.state.header.stamp.toSec() << ","
          << (ros::WallTime::now() - start_).toSec() << "," << s.points_seen << "," << last_.points_seen << ","
@@ -200,7 +204,8 @@ class MissionMonitor {
          << s.path_length << "," << s.gain << "," << s.max_gain << "," << s.subgraph.size() << ","
          << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "," << s.view_index << ","
          << s.view.x << "," << s.view.y << "," << s.view.z << "," << timeouts(s) << ","
-         << (s.fallback.empty() ? "" : "yes") << "\n";
+         << (s.fallback.empty() ? "" : "yes") << "," << last_.coverage_strict << "," << last_.fscore_strict << ","
+         << last_.cd_l2_accuracy << "\n";
     csv_.flush();
     rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
     std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,
@@ -251,7 +256,9 @@ class MissionMonitor {
         << std::setprecision(0) << h.planning_ms << " |\n";
     s << "\nFinal: " << last_.points_seen << " points seen, CD-l2 " << std::setprecision(5) << last_.cd_l2
       << " m^2, mean distance " << last_.cd_mean << " m, coverage " << std::setprecision(3) << last_.coverage << " (within "
-      << last_.coverage_threshold << " m).\n\n" << robotsSection() << "Relay traffic:\n\n```\n" << relay_stats_ << "```\n\n"
+      << last_.coverage_threshold << " m); at " << last_.strict_threshold << " m (1% of the size): coverage "
+      << last_.coverage_strict << ", precision " << last_.precision_strict << ", F-score " << last_.fscore_strict
+      << "; CD-l2 observed -> ground truth " << std::setprecision(5) << last_.cd_l2_accuracy << " m^2.\n\n" << robotsSection() << "Relay traffic:\n\n```\n" << relay_stats_ << "```\n\n"
       << "Files: metrics.csv (one row per robot per round), reconstruction.ply/.pcd (team cloud), robot_<i>_fused.ply, "
       << "ground_truth.ply.\n";
     std::ofstream(results_dir_ + "/summary.md") << s.str();
@@ -296,7 +303,7 @@ class MissionMonitor {
   std::map<int, std::set<int>> reported_;  // round -> robots that reported it
   std::map<int, int> stopped_at_;          // robot -> round of its stop
   int last_summary_round_ = -1;
-  double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, mission_timeout_ = 600.0, lost_timeout_ = 0.0;
+  double voxel_ratio_ = 0.01, coverage_ratio_ = 0.02, strict_ratio_ = 0.01, mission_timeout_ = 600.0, lost_timeout_ = 0.0;
   std::string results_dir_, prefix_ = "robot_", title_ = "MAP-NBV mission";
   std::vector<RobotRecord> robots_;
   std::vector<ros::Subscriber> subs_;
@@ -315,7 +322,8 @@ class MissionMonitor {
 namespace {
 const char* kUsage =
     "usage: rosrun mapnbv_ros mission_monitor [ROS remaps] (parameters: ~num_robots, ~results_dir,\n"
-    "  ~voxel_size_ratio, ~coverage_threshold_ratio, ~mission_timeout, ~lost_timeout, ~planner_config, ~title)\n"
+    "  ~voxel_size_ratio, ~coverage_threshold_ratio, ~strict_threshold_ratio, ~mission_timeout, ~lost_timeout,\n"
+    "  ~planner_config, ~title)\n"
     "Scores the team's reconstruction every round and writes metrics.csv and summary.md (config/mission.yaml).\n";
 }  // namespace
 

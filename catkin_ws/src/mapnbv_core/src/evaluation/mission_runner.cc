@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/planning/communication_graph.h"
@@ -50,6 +51,15 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
     ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml");
     ignoreKeys(r, {"voxel_size_ratio"});  // the filter's voxel is the fusion's here
     mc.strategy.predictor = PredictorConfig::fromConfig(r);
+    r.rejectUnknownKeys();
+  }
+  if (std::filesystem::exists(config_dir + "/mission.yaml")) {  // one setting for both runners
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/mission.yaml");
+    ignoreKeys(r, {"voxel_size_ratio", "mission_timeout", "lost_timeout", "title"});  // ROS only
+    r.get("coverage_threshold_ratio", &mc.coverage_threshold_ratio);
+    r.get("strict_threshold_ratio", &mc.strict_threshold_ratio);
+    r.checkPositive("coverage_threshold_ratio", mc.coverage_threshold_ratio);
+    r.checkPositive("strict_threshold_ratio", mc.strict_threshold_ratio);
     r.rejectUnknownKeys();
   }
   {
@@ -164,7 +174,7 @@ ReconstructionMetrics MissionRunner::scoreTeam() const {
   const PointCloud team = teamCloud();
   const double size = sim_.scene().targetSize();
   return evaluateReconstruction(sim_.scene().groundTruth(), team, team.size(), size,
-                                config_.coverage_threshold_ratio * size);
+                                config_.coverage_threshold_ratio * size, config_.strict_threshold_ratio * size);
 }
 
 namespace {

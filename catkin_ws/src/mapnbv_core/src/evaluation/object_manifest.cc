@@ -33,7 +33,7 @@ std::string scalar(const YAML::Node& n, const std::string& where) {
 
 }  // namespace
 
-std::vector<ManifestObject> readManifest(const std::string& path) {
+std::vector<ManifestObject> readManifest(const std::string& path, const std::string& default_up_axis) {
   if (!fs::exists(path)) throw InputError(path, "manifest does not exist");
   YAML::Node root;
   try {
@@ -66,6 +66,7 @@ std::vector<ManifestObject> readManifest(const std::string& path) {
     o.file_rel = scalar(e["file"], where + ":file");
     o.file = fs::path(o.file_rel).is_absolute() ? o.file_rel : (base / o.file_rel).lexically_normal().string();
     o.cls = scalar(e["class"], where + ":class");
+    o.up_axis = default_up_axis;
     if (e["up_axis"]) o.up_axis = scalar(e["up_axis"], where + ":up_axis");
     if (!kAxes.count(o.up_axis)) throw InputError(where + ":up_axis", "expected one of x, y, z, -x, -y, -z, got '" + o.up_axis + "'");
     o.drop_objects = common_drop;
@@ -76,6 +77,40 @@ std::vector<ManifestObject> readManifest(const std::string& path) {
       throw InputError(where, "id and class must not contain commas, quotes or newlines (CSV output)");
     o.manifest = path;
     o.source = base.filename().string();
+    out.push_back(o);
+  }
+  return out;
+}
+
+namespace {
+bool isMeshFile(const fs::path& p) {
+  static const std::set<std::string> ext = {".obj", ".ply", ".stl", ".off", ".ac", ".dae", ".3ds", ".fbx", ".gltf", ".glb"};
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), ::tolower);
+  return ext.count(e) > 0;
+}
+}  // namespace
+
+std::vector<ManifestObject> readObjects(const std::string& path, const std::string& where, const std::string& up_axis,
+                                        const std::string& cls) {
+  if (!fs::exists(path))
+    throw InputError(where, "'" + path + "' does not exist (generate the data first: see models_onnx/DATA.md)");
+  if (!fs::is_directory(path)) return readManifest(path, up_axis);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(path))
+    if (e.is_regular_file() && isMeshFile(e.path())) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(where, "folder '" + path + "' holds no mesh files (obj, ply, stl, off, ac, dae, ...)");
+  std::vector<ManifestObject> out;
+  for (const auto& f : files) {
+    ManifestObject o;
+    o.id = f.stem().string();
+    o.cls = cls.empty() ? f.parent_path().filename().string() : cls;
+    o.source = fs::path(path).filename().string();
+    o.file = fs::absolute(f).string();
+    o.file_rel = fs::relative(f, path).string();
+    o.up_axis = up_axis;
+    o.manifest = path;
     out.push_back(o);
   }
   return out;

@@ -97,7 +97,8 @@ FScore fScore(const PointCloud& ground_truth, const PointCloud& cloud, double th
 }
 
 ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, const PointCloud& observed,
-                                             std::size_t points_seen, double object_size, double coverage_threshold) {
+                                             std::size_t points_seen, double object_size, double coverage_threshold,
+                                             double strict_threshold) {
   ReconstructionMetrics m;
   m.points_seen = points_seen;
   m.object_size = object_size > 0.0 ? object_size : 1.0;
@@ -106,6 +107,15 @@ ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, con
   m.coverage = coverageFraction(ground_truth, observed, coverage_threshold);
   m.cd_l2_normalized = m.cd_l2 / (m.object_size * m.object_size);
   m.cd_mean_normalized = m.cd_mean / m.object_size;
+  if (strict_threshold > 0.0) {
+    m.strict_threshold = strict_threshold;
+    const FScore f = fScore(ground_truth, observed, strict_threshold);
+    m.coverage_strict = f.recall;
+    m.precision_strict = f.precision;
+    m.fscore_strict = f.fscore;
+    double mean = 0.0;
+    directionalChamfer(observed, ground_truth, &m.cd_l2_accuracy, &mean);
+  }
   return m;
 }
 

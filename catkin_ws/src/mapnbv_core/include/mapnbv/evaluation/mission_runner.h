@@ -31,12 +31,14 @@ struct MissionConfig {
   TeamStrategyConfig strategy;  // planner: voxel_size follows fusion's, camera the simulator's
   StoppingRule stopping;
   double comm_range = 0.0;      // metres; <= 0: everyone in one subgraph
-  double coverage_threshold_ratio = 0.02;
+  double coverage_threshold_ratio = 0.02;  // config/mission.yaml, as the ROS mission monitor
+  double strict_threshold_ratio = 0.01;    // the strict metrics (ReconstructionMetrics)
   std::string trace_dir;        // non-empty: write a mission trace there (evaluation/mission_trace.h)
   std::string trace_label;      // object id in the trace
 
-  // The ROS nodes' YAML files in `config_dir` (segmentation, fusion, prediction, planner; their
-  // ROS-only keys are read and ignored) plus the simulator YAML `scene_yaml`. Strategy: map_nbv.
+  // The ROS nodes' YAML files in `config_dir` (segmentation, fusion, prediction, planner, and the
+  // metrics of mission.yaml; their ROS-only keys are read and ignored) plus the simulator YAML
+  // `scene_yaml`. Strategy: map_nbv.
   static MissionConfig fromConfigDir(const std::string& scene_yaml, const std::string& config_dir);
 };
 

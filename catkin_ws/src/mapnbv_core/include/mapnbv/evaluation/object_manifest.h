@@ -25,8 +25,16 @@ struct ManifestObject {
 };
 
 // Throws InputError naming the file and entry on a missing file, bad YAML, missing file/class,
-// an unknown up axis, or an id/class unfit for CSV output.
-std::vector<ManifestObject> readManifest(const std::string& path);
+// an unknown up axis, or an id/class unfit for CSV output. `default_up_axis`: for entries
+// without one.
+std::vector<ManifestObject> readManifest(const std::string& path, const std::string& default_up_axis = "z");
+
+// A manifest, or every mesh file under a folder (obj, ply, stl, off, ac, dae, 3ds, fbx, gltf,
+// glb; sorted; id = file stem, class = `cls` or else the file's folder name, source = the
+// folder's name, up axis `up_axis`). Throws InputError naming `where` when the path is missing,
+// or a folder holds no meshes.
+std::vector<ManifestObject> readObjects(const std::string& path, const std::string& where, const std::string& up_axis = "z",
+                                        const std::string& cls = "");
 
 // Per class, objects are ranked by a hash of (seed, id); the lowest round(val_fraction * n) are
 // val, at least one when the class has >= 3 objects (and val_fraction > 0), never all of them.

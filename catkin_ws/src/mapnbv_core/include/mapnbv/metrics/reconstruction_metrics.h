@@ -39,12 +39,19 @@ struct ReconstructionMetrics {
   double cd_mean_normalized = 0.0;
   double object_size = 1.0; // m, used for the normalisation
   double coverage_threshold = 0.0;  // m
+  // At a strict tolerance (1% of the object size by default: the fusion voxel), where views
+  // still separate: coverage (recall), precision, F-score, and the other Chamfer direction
+  // (observed -> ground truth: how wrong what was seen is). Zero when not asked for.
+  double strict_threshold = 0.0;    // m
+  double coverage_strict = 0.0, precision_strict = 0.0, fscore_strict = 0.0;
+  double cd_l2_accuracy = 0.0;      // m^2, observed -> ground truth
 };
 
-// `observed` may be empty: distances are then +inf and coverage 0.
+// `observed` may be empty: distances are then +inf and coverage 0. strict_threshold > 0 adds
+// the strict metrics.
 ReconstructionMetrics evaluateReconstruction(const PointCloud& ground_truth, const PointCloud& observed,
                                              std::size_t points_seen, double object_size,
-                                             double coverage_threshold);
+                                             double coverage_threshold, double strict_threshold = 0.0);
 
 // Directional CD-l2 and mean distance from `from` to `to`.
 void directionalChamfer(const PointCloud& from, const PointCloud& to, double* cd_l2, double* cd_mean);
