@@ -254,6 +254,12 @@ int main(int argc, char** argv) {
         s.node = n;
         YAML::Node check = YAML::Clone(n);
         check.remove("predictor");
+        if (check["profile"]) {  // a profile of the config dir (e.g. paper): it must exist
+          const std::string prof = check["profile"].as<std::string>();
+          if (!fs::is_directory(fs::path(r.resolvePath(config_dir)) / "profiles" / prof))
+            throw InputError(where + ":profile", "'" + prof + "' is not a profile of " + r.resolvePath(config_dir));
+          check.remove("profile");
+        }
         ConfigReader cr(check, where);
         TeamStrategyConfig tc;
         tc.readStrategyKeys(cr);

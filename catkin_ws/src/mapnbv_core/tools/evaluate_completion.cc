@@ -52,7 +52,7 @@ const char* kUsage =
     "  [--methods none,mirror,principal_symmetry,network_raw,network] [--model FILE.onnx]\n"
     "  [--samples K=2 per pattern] [--size 20 (m)] [--noise 0.01 (m, depth stddev)] [--seed 1]\n"
     "  [--split-seed 1 --val-fraction 0.15 (as mapnbv_make_completion_data)]\n"
-    "  [--config-dir config] [--scene config/default_scene.yaml] [--out DIR]\n"
+    "  [--config-dir config] [--profile NAME] [--scene config/default_scene.yaml] [--out DIR]\n"
     "Methods: none (the observation), mirror, principal_symmetry, network_raw (the network's output\n"
     "alone), network (as the planner uses it); each with the filter of config/prediction.yaml, and\n"
     "every prediction minus its points in known-free space. A method may change its filter, e.g.\n"
@@ -106,7 +106,7 @@ void applyFilter(const Method& m, PredictionFilterConfig* f) {
 
 struct Options {
   std::vector<std::string> manifests;
-  std::string split = "all", source, out = "completion_eval", model;
+  std::string split = "all", source, out = "completion_eval", model, profile;
   std::string config_dir = MAPNBV_CONFIG_DIR, scene = std::string(MAPNBV_CONFIG_DIR) + "/default_scene.yaml";
   std::vector<Method> methods;
   int samples = 2, per_class = 0;
@@ -145,6 +145,7 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--split-seed") o.split_seed = static_cast<std::uint64_t>(p.intIn(0, 2000000000));
     else if (a == "--val-fraction") o.val_fraction = p.doubleIn(0.0, 0.99);
     else if (a == "--config-dir") o.config_dir = p.value();
+    else if (a == "--profile") o.profile = p.value();
     else if (a == "--scene") o.scene = p.value();
     else if (a == "--out") o.out = p.value();
     else p.unknown();
@@ -270,7 +271,7 @@ int main(int argc, char** argv) {
       objects.insert(objects.end(), e.begin(), e.end());
     }
     assignSplits(&objects, opt.val_fraction, opt.split_seed);
-    mc = MissionConfig::fromConfigDir(opt.scene, opt.config_dir);
+    mc = MissionConfig::fromConfigDir(opt.scene, opt.config_dir, opt.profile);
   } catch (const InputError& e) {
     std::fprintf(stderr, "mapnbv_evaluate_completion: %s\n", e.what());
     return 2;

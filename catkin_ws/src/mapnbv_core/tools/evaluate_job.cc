@@ -76,7 +76,10 @@ std::string sourceCommit() {
 
 // Builds the mission of a job: the base scene with the job's object as target.
 MissionConfig missionOf(const YAML::Node& job, const std::string& job_path) {
-  MissionConfig mc = MissionConfig::fromConfigDir(job["scene"].as<std::string>(), job["config_dir"].as<std::string>());
+  // A strategy may run under a profile of the config (e.g. `profile: paper`).
+  const std::string profile = job["strategy"]["profile"] ? job["strategy"]["profile"].as<std::string>() : "";
+  MissionConfig mc =
+      MissionConfig::fromConfigDir(job["scene"].as<std::string>(), job["config_dir"].as<std::string>(), profile);
   const YAML::Node o = job["object"];
   mc.sim.scene.target.mesh = o["mesh"].as<std::string>();
   mc.sim.scene.target.placement.up_axis = o["up_axis"].as<std::string>();
@@ -92,6 +95,7 @@ MissionConfig missionOf(const YAML::Node& job, const std::string& job_path) {
   if (max_iterations > 0) mc.stopping.max_iterations = max_iterations;
   // The strategy map: type, its own keys, and an optional predictor override.
   YAML::Node sn = YAML::Clone(job["strategy"]);
+  sn.remove("profile");
   if (sn["predictor"]) {
     mc.strategy.predictor.type = sn["predictor"].as<std::string>();
     sn.remove("predictor");

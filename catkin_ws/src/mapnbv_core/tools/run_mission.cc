@@ -20,7 +20,8 @@ using namespace mapnbv;
 
 namespace {
 const char* kUsage =
-    "usage: mapnbv_run_mission [--scene config/default_scene.yaml] [--config-dir config] [--robots N]\n"
+    "usage: mapnbv_run_mission [--scene config/default_scene.yaml] [--config-dir config] [--profile paper]\n"
+    "  [--robots N]\n"
     "  [--seed S] [--mode fly|teleport] [--comm-range M (0: unlimited)]\n"
     "  [--predictor network|mirror|principal_symmetry|none] [--model models_onnx/completion.onnx]\n"
     "  [--strategy map_nbv|io_ip|centralized_greedy|centralized_optimal|frontier|oracle|random]\n"
@@ -30,7 +31,8 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy, trace;
+  std::string scene, config_dir = MAPNBV_CONFIG_DIR, mode, predictor, model = MAPNBV_DEFAULT_MODEL, out, strategy, trace,
+      profile;
   int robots = -1, seed = -1;
   double range = 0.0;
   cli::Parser p(argc, argv, kUsage);
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     const std::string& a = p.flag();
     if (a == "--scene") scene = p.value();
     else if (a == "--config-dir") config_dir = p.value();
+    else if (a == "--profile") profile = p.value();
     else if (a == "--robots") robots = p.intIn(1, 1000);
     else if (a == "--seed") seed = p.intIn(0, 2000000000);
     else if (a == "--mode") mode = p.value();
@@ -51,7 +54,7 @@ int main(int argc, char** argv) {
   }
   if (scene.empty()) scene = config_dir + "/default_scene.yaml";
   try {
-    MissionConfig mc = MissionConfig::fromConfigDir(scene, config_dir);
+    MissionConfig mc = MissionConfig::fromConfigDir(scene, config_dir, profile);
     if (robots > 0) mc.sim.num_robots = robots;
     if (seed >= 0) mc.sim.seed = static_cast<std::uint64_t>(seed);
     if (!mode.empty()) {

@@ -10,6 +10,7 @@
   <arg name="model_path" default="$(dirname)/../../../../models_onnx/completion.onnx"/>
   <arg name="results_dir" default=""/>
   <arg name="state_dir" default=""/>
+  <arg name="profile" default=""/>  <!-- e.g. paper (config/profiles/<profile>); empty: the defaults -->
   <arg name="depth_topic" default="/camera/depth/image_rect_raw"/>   <!-- 16UC1 mm or 32FC1 m -->
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
   <arg name="mask_topic" default="/camera/mask"/>                    <!-- mono8, with use_mask -->
@@ -21,6 +22,7 @@
     <arg name="object_size" value="$(arg object_size)"/>
     <arg name="motion_mode" value="fly"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="profile" value="$(arg profile)"/>
     <arg name="model_path" value="$(arg model_path)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="state_dir" value="$(arg state_dir)"/>

@@ -12,6 +12,9 @@
   <!-- Kept on disk so that a restarted robot resumes (fused observations, capture counter,
        planner round) instead of starting from nothing; empty: nothing kept. -->
   <arg name="state_dir" default=""/>
+  <!-- A profile of the config (config/profiles/<profile>/planner.yaml and prediction.yaml merged
+       over the defaults, e.g. paper: the paper exactly); empty: the defaults. -->
+  <arg name="profile" default=""/>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="depth_segmentation" args="load mapnbv_ros/DepthSegmentation manager" output="screen">
@@ -31,11 +34,13 @@
     </node>
     <node pkg="nodelet" type="nodelet" name="prediction" args="load mapnbv_ros/Prediction manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/prediction.yaml"/>
+      <rosparam if="$(eval profile != '')" command="load" file="$(arg config_dir)/profiles/$(arg profile)/prediction.yaml"/>
       <param name="model_path" value="$(arg model_path)"/>
       <param name="object_size" value="$(arg object_size)"/>
     </node>
     <node if="$(arg planner)" pkg="nodelet" type="nodelet" name="planner" args="load mapnbv_ros/Planner manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/planner.yaml"/>
+      <rosparam if="$(eval profile != '')" command="load" file="$(arg config_dir)/profiles/$(arg profile)/planner.yaml"/>
       <param name="robot_id" value="$(arg id)"/>
       <param name="motion_mode" value="$(arg motion_mode)"/>
       <param name="object_size" value="$(arg object_size)"/>

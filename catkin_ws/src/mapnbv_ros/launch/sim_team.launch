@@ -17,6 +17,7 @@
   <arg name="results_dir" default=""/>
   <arg name="rviz" default="false"/>
   <arg name="robots" default="true"/>
+  <arg name="profile" default=""/>  <!-- e.g. paper: config/profiles/<profile>/ over the planner and prediction YAML -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
     <param name="config_file" value="$(arg scene)"/>
@@ -41,5 +42,6 @@
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scene" value="$(arg scene)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
 </launch>

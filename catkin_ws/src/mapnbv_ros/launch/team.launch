@@ -10,6 +10,7 @@
   <arg name="config_dir" default="$(dirname)/../../../../config"/>
   <arg name="rviz" default="false"/>
   <arg name="scene" default=""/>
+  <arg name="profile" default=""/>
   <node if="$(eval arg('rviz') and arg('id') == 0)" pkg="mapnbv_ros" type="rviz_launcher.py" name="rviz"
         output="screen" args="--robots $(arg num_robots) --object-size $(arg object_size) --scene '$(arg scene)'"/>
   <include file="$(dirname)/robot.launch">
@@ -19,6 +20,7 @@
     <arg name="planner" value="$(arg planner)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
   <include file="$(dirname)/team.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
     <arg name="num_robots" value="$(arg num_robots)"/>
@@ -28,5 +30,6 @@
     <arg name="planner" value="$(arg planner)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="profile" value="$(arg profile)"/>
   </include>
 </launch>

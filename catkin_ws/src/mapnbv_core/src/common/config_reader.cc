@@ -47,6 +47,36 @@ ConfigReader ConfigReader::fromFile(const std::string& path) {
   return reader;
 }
 
+namespace {
+YAML::Node loadYaml(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "config file does not exist");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, std::string("not valid YAML: ") + e.what());
+  }
+}
+
+YAML::Node merged(const YAML::Node& base, const YAML::Node& overlay) {
+  if (!base || !base.IsMap() || !overlay || !overlay.IsMap()) return YAML::Clone(overlay && !overlay.IsNull() ? overlay : base);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = merged(base[key], kv.second);
+  }
+  return out;
+}
+}  // namespace
+
+ConfigReader ConfigReader::fromFile(const std::string& path, const std::string& overlay) {
+  if (overlay.empty()) return fromFile(path);
+  const YAML::Node over = loadYaml(overlay);
+  if (over && !over.IsNull() && !over.IsMap()) throw InputError(overlay, "expected a map (a profile's overrides)");
+  ConfigReader reader(merged(loadYaml(path), over), path + " with " + overlay);
+  reader.base_dir_ = std::filesystem::weakly_canonical(std::filesystem::absolute(path)).parent_path().string();
+  return reader;
+}
+
 bool ConfigReader::has(const std::string& key) const {
   return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
 }

@@ -32,29 +32,38 @@ void ignoreKeys(ConfigReader& r, std::initializer_list<const char*> keys) {
 }
 }  // namespace
 
-MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const std::string& config_dir) {
+MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const std::string& config_dir,
+                                           const std::string& profile) {
   MissionConfig mc;
+  const std::string profile_dir = config_dir + "/profiles/" + profile;
+  if (!profile.empty() && !std::filesystem::is_directory(profile_dir))
+    throw InputError("profile", "'" + profile + "' is not a profile (no folder " + profile_dir + ")");
+  // The profile's version of a file, if it has one.
+  auto overlay = [&](const std::string& name) {
+    const std::string p = profile_dir + "/" + name;
+    return !profile.empty() && std::filesystem::exists(p) ? p : std::string();
+  };
   mc.sim = SimulatorConfig::fromFile(scene_yaml);
   {
-    ConfigReader r = ConfigReader::fromFile(config_dir + "/segmentation.yaml");
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/segmentation.yaml", overlay("segmentation.yaml"));
     ignoreKeys(r, {"world_frame", "mask_is_target", "tf_timeout"});
     mc.segmentation = SegmentationConfig::fromConfig(r);
   }
   {
-    ConfigReader r = ConfigReader::fromFile(config_dir + "/fusion.yaml");
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/fusion.yaml", overlay("fusion.yaml"));
     ignoreKeys(r, {"world_frame", "octomap_every", "digest_period", "resend_period", "resend_batch"});  // ROS only
     mc.fusion = FusionConfig::fromConfig(r);
     mc.fusion.object_size = 0.0;  // from the scene
     r.rejectUnknownKeys();
   }
   {
-    ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml");
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/prediction.yaml", overlay("prediction.yaml"));
     ignoreKeys(r, {"voxel_size_ratio"});  // the filter's voxel is the fusion's here
     mc.strategy.predictor = PredictorConfig::fromConfig(r);
     r.rejectUnknownKeys();
   }
   if (std::filesystem::exists(config_dir + "/mission.yaml")) {  // one setting for both runners
-    ConfigReader r = ConfigReader::fromFile(config_dir + "/mission.yaml");
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/mission.yaml", overlay("mission.yaml"));
     ignoreKeys(r, {"voxel_size_ratio", "mission_timeout", "lost_timeout", "title"});  // ROS only
     r.get("coverage_threshold_ratio", &mc.coverage_threshold_ratio);
     r.get("strict_threshold_ratio", &mc.strict_threshold_ratio);
@@ -63,7 +72,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
     r.rejectUnknownKeys();
   }
   {
-    ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml");
+    ConfigReader r = ConfigReader::fromFile(config_dir + "/planner.yaml", overlay("planner.yaml"));
     ignoreKeys(r, {"world_frame", "claim_timeout", "neighbour_timeout", "observation_timeout",
                    "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "resend_claims", "recapture_timeout",
                    "voxel_size_ratio",

@@ -19,6 +19,9 @@ class ConfigReader {
   ConfigReader(const YAML::Node& node, std::string where);
 
   static ConfigReader fromFile(const std::string& path);
+  // `path` with `overlay` (a profile's file, when non-empty) merged over it: maps key by key,
+  // recursively; anything else the overlay gives replaces the base's. Errors name both files.
+  static ConfigReader fromFile(const std::string& path, const std::string& overlay);
 
   bool has(const std::string& key) const;
   // Read `key` into `value` if present (value keeps its default otherwise). Throw InputError

@@ -38,8 +38,11 @@ struct MissionConfig {
 
   // The ROS nodes' YAML files in `config_dir` (segmentation, fusion, prediction, planner, and the
   // metrics of mission.yaml; their ROS-only keys are read and ignored) plus the simulator YAML
-  // `scene_yaml`. Strategy: map_nbv.
-  static MissionConfig fromConfigDir(const std::string& scene_yaml, const std::string& config_dir);
+  // `scene_yaml`. Strategy: map_nbv. `profile` (non-empty): the files of
+  // config_dir/profiles/<profile>/ are merged over those of the same name (e.g. `paper`: the
+  // paper exactly); an unknown profile is an InputError.
+  static MissionConfig fromConfigDir(const std::string& scene_yaml, const std::string& config_dir,
+                                     const std::string& profile = "");
 };
 
 // Approximate radio payload of the messages (ROS serialisation of mapnbv_msgs), for the

@@ -1,0 +1,16 @@
+# Profile `paper`: the paper exactly (MAP-NBV Section IV, Algorithm 1), for the reproduction.
+# Merged over config/planner.yaml (profile:=paper in the launch files, --profile paper in the batch
+# tools): the yaw-only rings around the prediction's full extent (its maximum, not a percentile),
+# lambda 0.9, the tau 0.95 novelty stop, hidden point removal, and no fallback: a round without
+# gain ends the robot's mission as in Algorithm 1.
+tau: 0.95
+planner:
+  lambda: 0.9
+  fallback: none
+  candidates:
+    type: paper
+    step_deg: 30.0
+    rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]
+    extent_percentile: 1.0
+  visibility:
+    type: hpr
