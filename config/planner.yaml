@@ -35,7 +35,7 @@ planner:
     min_height: 0.5
     ground_height: 0.0
     max_iterations: 4000
-    max_time: 0.5
+    max_time: 0.5         # CPU s of the planning thread per query (a cap; load elsewhere does not count)
     check_resolution: 0.25
     simplify_iterations: 50
   camera:                 # the robots' depth camera (as in the simulator YAML)

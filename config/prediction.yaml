@@ -18,4 +18,5 @@ filter:
   max_error: 0.0          # network error estimate (x observation radius) above which points are dropped; 0: keep
   outlier_neighbours: 8   # statistical outlier removal: k nearest predicted neighbours (0: off)
   outlier_factor: 3.0     # drop points whose mean neighbour distance exceeds this x the median
-  extent_margin: 0.5      # x the observed box's largest side: points farther outside it are dropped
+  extent_margin: 0.1      # x object_size: tolerance of the size bound (a point no object of that size
+                          # containing the observation could reach is dropped; < 0: off)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest checker: publishes a partial cloud as /robot_0/fused_cloud and asserts that
-/robot_0/predicted_cloud is closer to the ground truth (directional CD-l2, ground truth ->
-cloud) than the partial cloud, and lies in the same world frame."""
+/robot_0/predicted_cloud holds the partial cloud plus points the network added, is closer to the
+ground truth (symmetric CD-l2) than the partial cloud, and lies in the same world frame."""
 import sys
 import threading
 import time
@@ -45,9 +45,19 @@ class PredictionCheck(unittest.TestCase):
         self.assertTrue(done.is_set(), "no predicted_cloud within 60 s")
         pred = got["cloud"]
         self.assertEqual(got["stamp"], header.stamp, "prediction must carry the fused cloud's stamp")
-        self.assertEqual(len(pred), 2048)
-        before, after = cd_l2(gt, partial), cd_l2(gt, pred)
-        print("CD-l2 ground truth -> partial %.4f m^2, -> prediction %.4f m^2" % (before, after))
+        # The prediction is the observation plus the network's points where nothing was
+        # observed (after the prediction filter): every observed point is in it, and it adds
+        # some, but no more than the network's output size.
+        kept = ((partial[:, None, :] - pred[None, :, :]) ** 2).sum(-1).min(1)
+        self.assertLess(float(kept.max()), 1e-6, "observed points missing from the prediction")
+        added = len(pred) - len(partial)
+        self.assertGreater(added, 0, "the network added nothing")
+        self.assertLessEqual(added, rospy.get_param("/network_output_points"))
+        # Closer to the object in both directions (completeness gained outweighs the error of
+        # the added points): the symmetric CD-l2 goes down.
+        before = cd_l2(gt, partial) + cd_l2(partial, gt)
+        after = cd_l2(gt, pred) + cd_l2(pred, gt)
+        print("CD-l2 symmetric: partial %.4f m^2, prediction %.4f m^2 (%d points added)" % (before, after, added))
         self.assertLess(after, before)
         # Same world frame (a frame error would put it ~100 m away): the centre is near the object.
         self.assertLess(np.linalg.norm(pred.mean(0) - gt.mean(0)), 0.5 * SCALE)

@@ -61,8 +61,11 @@ def on_box_surface(points, tol):
 class FakeRobot:
     def __init__(self):
         self.lock = threading.Lock()
-        self.pos = np.array([9.0, 0.0, 1.5])
-        self.yaw = math.pi
+        # Off the box's diagonal, so the first view sees two faces: a single face seen head-on has
+        # no depth, and a completion network may then take the box for a wall and send the robot
+        # behind it, into the box (a limit of prediction, not of this interface).
+        self.pos = np.array([7.0, 5.0, 1.5])
+        self.yaw = math.atan2(-5.0, -7.0)
         self.path = []
         self.odom = rospy.Publisher("/fake_flight/odometry", Odometry, queue_size=10)
         self.depth = rospy.Publisher("/fake_camera/depth/image_rect_raw", Image, queue_size=2)

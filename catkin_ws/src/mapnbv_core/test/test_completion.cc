@@ -272,8 +272,34 @@ TEST(Predictor, FilteredPredictionKeepsTheObservationAndAddsOnlyTheMissing) {
   EXPECT_GT(far_face, 300);
 }
 
+TEST(Predictor, FilterSizeBoundKeepsTheBackOfAThinObservation) {
+  // One face of a 4 x 4 x 3 m box seen face-on: the observation has no depth at all, yet the
+  // box's back face 4 m behind it is on the object; a point 7 m behind cannot be (size 6 m).
+  PointCloud obs;
+  for (float y = -2; y <= 2.001f; y += 0.1f)
+    for (float z = 0; z <= 3.001f; z += 0.1f) obs.emplace_back(2.f, y, z);
+  PointCloud predicted;
+  for (float y = -2; y <= 2.001f; y += 0.1f)
+    for (float z = 0; z <= 3.001f; z += 0.1f) predicted.emplace_back(-2.f, y, z);
+  const std::size_t back = predicted.size();
+  predicted.emplace_back(-5.f, 0.f, 1.f);
+  PredictionFilterConfig f;
+  f.voxel_size = 0.1;
+  f.object_size = 6.0;
+  f.outlier_neighbours = 0;
+  FilterStats s;
+  filterPrediction(obs, predicted, nullptr, f, &s);
+  EXPECT_EQ(s.kept, back);
+  EXPECT_EQ(s.outside_extent, 1u);
+  // A size smaller than what was observed never cuts into the observation's own extent.
+  f.object_size = 1.0;
+  PointCloud inside{{1.5f, 1.9f, 2.9f}, {2.5f, -1.9f, 0.1f}};
+  filterPrediction(obs, inside, nullptr, f, &s);
+  EXPECT_EQ(s.kept, 2u);
+}
+
 TEST(Predictor, FilterDropsStraysFarPointsAndUncertainPoints) {
-  PointCloud obs;  // the -y long face of a 4 x 1 x 1 box: extent bound 0.5 * 4 = 2 m around it
+  PointCloud obs;  // the -y long face of a 4 x 1 x 1 box (no object size given: 4 m, its longest side)
   for (float x = -2; x <= 2.001f; x += 0.1f)
     for (float z = 0; z <= 1.001f; z += 0.1f) obs.emplace_back(x, -0.5f, z);
   PointCloud predicted;

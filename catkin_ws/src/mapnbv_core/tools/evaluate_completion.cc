@@ -304,6 +304,7 @@ int main(int argc, char** argv) {
       pc.type = m.type;
       if (pc.type == "network") pc.model_path = opt.model;
       pc.filter.voxel_size = voxel;
+      pc.filter.object_size = opt.size;
       applyFilter(m, &pc.filter);
       filters[m.label] = pc.filter;
       if (!predictors.count(m.type)) predictors[m.type] = Predictor::create(pc);

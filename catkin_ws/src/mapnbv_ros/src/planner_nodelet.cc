@@ -26,7 +26,9 @@
 #include <std_msgs/Empty.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <condition_variable>
 #include <map>
@@ -191,11 +193,23 @@ class PlannerNodelet : public nodelet::Nodelet {
   // Subgraph members this round: self plus robots whose beacons are fresh (sorted by id).
   std::vector<int> subgraph() const {
     std::vector<int> m{robot_id_};
-    const ros::WallTime now = ros::WallTime::now();
     for (const auto& kv : neighbours_)
-      if ((now - kv.second.received).toSec() <= neighbour_timeout_) m.push_back(kv.first);
+      if (inRange(kv.first)) m.push_back(kv.first);
     std::sort(m.begin(), m.end());
     return m;
+  }
+
+  bool inRange(int id) const {
+    if (id == robot_id_) return true;
+    auto it = neighbours_.find(id);
+    return it != neighbours_.end() && (ros::WallTime::now() - it->second.received).toSec() <= neighbour_timeout_;
+  }
+
+  // A member whose beacons stop while we wait for it has left the subgraph: it is not waited
+  // for any longer, and the round is planned without it (as if it had gone before the round).
+  void dropSilent(std::vector<int>* members) const {
+    members->erase(std::remove_if(members->begin(), members->end(), [this](int k) { return !inRange(k); }),
+                   members->end());
   }
 
   void sendBeacon() {
@@ -259,16 +273,17 @@ class PlannerNodelet : public nodelet::Nodelet {
       // Observations of this round from the subgraph (Algorithm 1, line 5): each member's
       // capture of round t (its expected-th) is fused; a member that has stopped has taken all
       // it will. A member still flying is waited for up to neighbour_observation_timeout.
-      const std::vector<int> members = subgraph();
+      std::vector<int> members = subgraph();
       const bool all_in = waitFor(l, neighbour_observation_timeout_, [&] {
         for (int k : members) {
-          if (k == robot_id_) continue;
+          if (k == robot_id_ || !inRange(k)) continue;
           const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
           const std::int64_t need = b.active ? expected : std::min<std::int64_t>(expected, b.captures);
           if (capturesUpToLatest(k) < need) return false;
         }
         return true;
       });
+      dropSilent(&members);
       if (!all_in) ++timeouts_.neighbour_observations;
       if (!all_in)
         NODELET_WARN("planner %d: round %u observations of some subgraph members did not arrive within %.1f s",
@@ -311,9 +326,16 @@ class PlannerNodelet : public nodelet::Nodelet {
       };
       waitFor(l, claim_timeout_, [&] {
         for (int k : lower)
-          if (newestClaim(k) == claims_.end()) return false;
+          if (inRange(k) && newestClaim(k) == claims_.end()) return false;
         return true;
       });
+      // Gone silent while we waited, and no claim: out of the subgraph, not a missed claim.
+      lower.erase(std::remove_if(lower.begin(), lower.end(),
+                                 [&](int k) { return !inRange(k) && newestClaim(k) == claims_.end(); }),
+                  lower.end());
+      members.erase(std::remove_if(members.begin(), members.end(),
+                                   [&](int k) { return k < robot_id_ && !inRange(k) && newestClaim(k) == claims_.end(); }),
+                    members.end());
       std::vector<mapnbv::Claim> claims;
       std::vector<std::uint32_t> used, missed;
       for (int k : lower) {
@@ -379,7 +401,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
       if (!waitFor(l, claim_timeout_, [&] {
             for (int k : higher)
-              if (newestClaim(k) == claims_.end()) return false;
+              if (inRange(k) && newestClaim(k) == claims_.end()) return false;
             return true;
           }) && running_ && ros::ok()) {
         ++timeouts_.barrier;

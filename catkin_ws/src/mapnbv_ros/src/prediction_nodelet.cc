@@ -28,6 +28,7 @@ class PredictionNodelet : public nodelet::Nodelet {
       params.checkPositive("voxel_size_ratio", voxel_size_ratio);
       config = mapnbv::PredictorConfig::fromConfig(params);
       config.filter.voxel_size = voxel_size_ratio * object_size;
+      config.filter.object_size = object_size;
       params.rejectUnknownKeys();
     } catch (const mapnbv::InputError& e) {  // a configuration mistake: fix it before flying
       NODELET_FATAL("prediction: %s", e.what());

@@ -30,8 +30,11 @@ PointCloud filterPrediction(const PointCloud& observed, const PointCloud& predic
   if (observed.empty()) return predicted;  // nothing to be consistent with
   Eigen::AlignedBox3f box;
   for (const auto& p : observed) box.extend(p);
-  const float margin = static_cast<float>(c.extent_margin * box.sizes().maxCoeff());
-  Eigen::AlignedBox3f bound(box.min() - Eigen::Vector3f::Constant(margin), box.max() + Eigen::Vector3f::Constant(margin));
+  // Where an object of this size that contains the observation can reach (see the header).
+  const float size = static_cast<float>(c.object_size > 0.0 ? c.object_size : box.sizes().maxCoeff());
+  const Eigen::Vector3f reach = Eigen::Vector3f::Constant(size * static_cast<float>(1.0 + c.extent_margin));
+  // An observation wider than the given size (a size set too small): never cut into it.
+  const Eigen::AlignedBox3f bound((box.max() - reach).cwiseMin(box.min()), (box.min() + reach).cwiseMax(box.max()));
   const NearestNeighbors seen(observed);
   const float r2 = static_cast<float>(std::pow(c.observed_radius * c.voxel_size, 2));
   PointCloud missing;  // predicted points where nothing was observed

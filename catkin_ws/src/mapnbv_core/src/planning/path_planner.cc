@@ -10,7 +10,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
+#include <time.h>
 #include <cmath>
 #include <mutex>
 
@@ -116,6 +116,12 @@ std::uint_fast32_t querySeed(const Eigen::Vector3d& start, const Eigen::Vector3d
   return static_cast<std::uint_fast32_t>((h ^ (h >> 32)) & 0x7fffffffu) + 1u;
 }
 
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
   SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
@@ -195,13 +201,15 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   rrt.setProblemDefinition(pdef);
   rrt.setRange(std::max(config_.robot_radius * 4, extent / 20));
   rrt.setup();
-  // Deterministic budget: count termination checks (one per iteration), with a wall-time cap.
+  // Deterministic budget: count termination checks (one per iteration), with a cap on the CPU
+  // time of this thread (not wall time: other processes keeping the cores busy must not cut a
+  // query short and so change the mission).
   int iterations = 0;
   bool out_of_time = false;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadCpuSeconds();
   ob::PlannerTerminationCondition ptc([&] {
     if (++iterations > config_.max_iterations) return true;
-    out_of_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > config_.max_time;
+    out_of_time = threadCpuSeconds() - t0 > config_.max_time;
     return out_of_time;
   });
   if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) {

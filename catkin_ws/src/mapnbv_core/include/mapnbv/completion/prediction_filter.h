@@ -6,8 +6,11 @@
 //   - strays are dropped: a point whose mean distance to its k nearest predicted neighbours is
 //     more than outlier_factor times the median of those means (a median, unlike the mean and
 //     standard deviation of PCL's statistical filter, is not moved by the strays themselves);
-//   - the extent is bounded by the observation's: points far outside the observed box grown by
-//     a margin are dropped.
+//   - the extent is bounded by the object's size: the object's longest side is object_size, so
+//     each coordinate of an object point lies within object_size of the far end of the observed
+//     extent (per axis: [observed max - size, observed min + size]); points outside that box,
+//     grown by a tolerance, cannot be on the object and are dropped. This bound does not cut the
+//     back of an object seen from one side, however thin the observation is in depth.
 // So as more is observed the prediction approaches the observation, never drifts from it. (The
 // planner also drops predicted points in space its OctoMap knows to be free: nbv_planner.h.)
 #include <vector>
@@ -24,9 +27,10 @@ struct PredictionFilterConfig {
   double max_error = 0.0;          // x the observation's radius: network points with a larger predicted error are dropped (0: keep)
   int outlier_neighbours = 8;      // stray removal over the predicted points (0: off)
   double outlier_factor = 3.0;     // drop mean-neighbour distances above factor x their median
-  double extent_margin = 0.5;      // x the observed box's largest side, around the observed box (< 0: off)
+  double object_size = 0.0;        // metres: the object's longest side (callers set it; 0: the observed box's)
+  double extent_margin = 0.1;      // x object_size: tolerance of the size bound (< 0: off)
 
-  // Reads the keys above (except voxel_size); does not reject unknown keys.
+  // Reads the keys above (except voxel_size and object_size); does not reject unknown keys.
   static PredictionFilterConfig fromConfig(ConfigReader& reader);
 };
 

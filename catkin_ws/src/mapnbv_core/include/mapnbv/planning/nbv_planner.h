@@ -88,7 +88,7 @@ struct NbvDecision {
   std::vector<CandidateEvaluation> candidates;
   double planning_ms = 0.0;
   int paths_planned = 0;
-  int path_timeouts = 0;  // path queries cut by the planner's wall-time cap (path_planner.max_time)
+  int path_timeouts = 0;  // path queries cut by the planner's CPU-time cap (path_planner.max_time)
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }

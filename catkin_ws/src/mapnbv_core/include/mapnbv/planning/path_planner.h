@@ -20,7 +20,7 @@ struct PathPlannerConfig {
   double min_height = 0.5;          // metres above the lowest allowed z (ground)
   double ground_height = 0.0;
   int max_iterations = 4000;        // RRT-Connect iterations per query (deterministic budget)
-  double max_time = 0.5;            // wall seconds per query (safety cap)
+  double max_time = 0.5;            // CPU seconds of the planning thread per query (safety cap)
   double check_resolution = 0.25;   // metres between collision checks along edges
   int simplify_iterations = 50;
 
@@ -44,8 +44,8 @@ class PathPlanner {
   // was found (the candidate is infeasible).
   std::optional<PlannedPath> plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
-  // Queries that the wall-time cap (max_time) ended before max_iterations: a loaded machine can
-  // turn a reachable view into an unreachable one there, so the planners count and report them.
+  // Queries that the CPU-time cap (max_time) ended before max_iterations: a slower CPU can turn
+  // a reachable view into an unreachable one there, so the planners count and report them.
   int timeouts() const { return timeouts_; }
 
  private:
