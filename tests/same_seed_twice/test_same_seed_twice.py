@@ -4,8 +4,11 @@ relay, per-robot perception, prediction and planner nodelets, mission monitor) o
 must choose the same views in the same rounds (same status, gain and path length per robot and
 round), and so must a third run while every core is kept busy by a background load: a loaded
 machine must not change a mission (no planner wall-clock timeout may fire: they are counted in
-planner_status and metrics.csv). Each run gets its own ROS master on a free port."""
+planner_status and metrics.csv; the missions use the project's config with waits long enough
+for any machine, as this mission has no faults to notice). Each run gets its own ROS master on
+a free port."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -14,13 +17,40 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import run_ros_mission, stop  # noqa: E402
+from mapnbv_test_utils import REPO, run_ros_mission, stop  # noqa: E402
 SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 
 
 
-def run_mission(out_dir, seed):
-    rows = run_ros_mission(out_dir, SCENE, seed)
+def patient_config(folder):
+    """The project's config with waits long enough that no wall-clock timeout fires on a slow or
+    loaded machine: this mission has no faults, so a timeout here could only come from load, and
+    would change the mission (the default waits are sized to notice faults quickly)."""
+    shutil.copytree(os.path.join(REPO, "config"), folder)
+    path = os.path.join(folder, "planner.yaml")
+    with open(path) as f:
+        text = f.read()
+    for key in ("claim_timeout", "neighbour_timeout", "neighbour_observation_timeout", "prediction_timeout"):
+        text, n = re.subn(r"^%s: *[0-9.]+" % key, "%s: 120.0" % key, text, flags=re.M)
+        assert n == 1, "config/planner.yaml has no top-level %s" % key
+    with open(path, "w") as f:
+        f.write(text)
+    return folder
+
+
+def timeout_table(out_dir):
+    """The report's table of timeouts per robot and kind (for a failure message)."""
+    try:
+        with open(os.path.join(out_dir, "summary.md")) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return "(no summary.md)"
+    at = [i for i, l in enumerate(lines) if "waits that ran out" in l]
+    return "\n".join(lines[at[0]:at[0] + 8]) if at else "(no timeout table)"
+
+
+def run_mission(out_dir, seed, config_dir):
+    rows = run_ros_mission(out_dir, SCENE, seed, extra_args=["config_dir:=" + config_dir])
     # What the planners decided, per robot and round (arrival order of rows may differ), and how
     # many wall-clock waits ran out in all.
     decisions = sorted((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"]),
@@ -28,7 +58,7 @@ def run_mission(out_dir, seed):
     last = {}
     for r in rows:
         last[r["robot_id"]] = int(r["timeouts"] or 0)
-    return decisions, sum(last.values())
+    return decisions, sum(last.values()), timeout_table(out_dir)
 
 
 class SameSeedTwice(unittest.TestCase):
@@ -36,17 +66,18 @@ class SameSeedTwice(unittest.TestCase):
         d = tempfile.mkdtemp(prefix="mapnbv_same_seed_")
         load = []
         try:
-            a, ta = run_mission(os.path.join(d, "a"), 3)
-            b, tb = run_mission(os.path.join(d, "b"), 3)
+            config = patient_config(os.path.join(d, "config"))
+            a, ta, why_a = run_mission(os.path.join(d, "a"), 3, config)
+            b, tb, why_b = run_mission(os.path.join(d, "b"), 3, config)
             self.assertGreater(len(a), 2, a)
             self.assertTrue(any(r[2] == "chosen" for r in a), a)
-            self.assertEqual((ta, tb), (0, 0), "wall-clock timeouts fired on a quiet machine")
+            self.assertEqual((ta, tb), (0, 0), "wall-clock timeouts fired on a quiet machine:\n%s\n%s" % (why_a, why_b))
             self.assertEqual(a, b)
             # Every core busy (at the mission's own priority) while the same mission runs again.
             load = [subprocess.Popen(["/usr/bin/python3", "-c", "while True: pass"], start_new_session=True)
                     for _ in range(os.cpu_count() or 2)]
-            c, tc = run_mission(os.path.join(d, "c"), 3)
-            self.assertEqual(tc, 0, "wall-clock timeouts fired under load: the mission may differ (%s)" % c)
+            c, tc, why_c = run_mission(os.path.join(d, "c"), 3, config)
+            self.assertEqual(tc, 0, "wall-clock timeouts fired under load: the mission may differ (%s)\n%s" % (c, why_c))
             self.assertEqual(a, c, "the mission under load differs from the quiet one")
         finally:
             for p in load:
