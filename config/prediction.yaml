@@ -6,7 +6,7 @@
 #                       axis planes (a shape prior without learning)
 #   none                prediction = observation (baselines without prediction)
 type: network
-input_points: 2048
+input_points: 1024
 threads: 2
 voxel_size_ratio: 0.01    # the filter's voxel = ratio * object size (as fusion)
 # What the planner plans on (completion/prediction_filter.h): the observation plus the predicted

@@ -18,25 +18,26 @@ using namespace mapnbv;
 namespace {
 const char* kUsage =
     "usage: mapnbv_benchmark_completion [--model models_onnx/completion.onnx] [--threads 2] [--runs 30]\n"
-    "  [--observed 6000 (points of the fused cloud)]\n"
+    "  [--observed 6000 (points of the fused cloud)] [--input-points 1024 (the network's N, as prediction.yaml)]\n"
     "Completion-network inference in C++ through OpenCV dnn (prints figures).\n";
 }  // namespace
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   std::string model = MAPNBV_DEFAULT_MODEL;
-  int threads = 2, runs = 30, observed_points = 6000;
+  int threads = 2, runs = 30, observed_points = 6000, input_points = 1024;
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {
     if (p.flag() == "--model") model = p.value();
     else if (p.flag() == "--threads") threads = p.intIn(1, 256);
     else if (p.flag() == "--runs") runs = p.intIn(1, 100000);
     else if (p.flag() == "--observed") observed_points = p.intIn(1, 10000000);
+    else if (p.flag() == "--input-points") input_points = p.intIn(1, 1000000);
     else p.unknown();
   }
   try {
     const auto t_load = Clock::now();
-    CompletionNetwork net(model, 2048, threads);
+    CompletionNetwork net(model, input_points, threads);
     const double load_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_load).count();
     // A one-sided fused cloud: half of a 20 m ellipsoid.
     PointCloud observed;
@@ -47,9 +48,9 @@ int main(int argc, char** argv) {
       if (p.y() < 0.5f) observed.push_back(p);
     }
     std::vector<double> t_net, t_full;
-    const PointCloud sampled(observed.begin(), observed.begin() + std::min<size_t>(observed.size(), 2048));
+    const PointCloud sampled(observed.begin(), observed.begin() + std::min<size_t>(observed.size(), input_points));
     PointCloud input = sampled;
-    input.resize(2048, sampled.back());
+    input.resize(input_points, sampled.back());
     for (int r = 0; r < runs; ++r) {
       auto t0 = Clock::now();
       net.run(input);

@@ -33,7 +33,7 @@ class CompletionNetwork {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string path_;
-  int input_points_ = 2048;
+  int input_points_ = 1024;
   int output_points_ = 0;
   int output_channels_ = 3;
 };

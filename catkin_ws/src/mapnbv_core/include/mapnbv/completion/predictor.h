@@ -23,7 +23,7 @@ namespace mapnbv {
 struct PredictorConfig {
   std::string type = "none";
   std::string model_path;   // network predictors: the ONNX file
-  int input_points = 2048;  // the network's N
+  int input_points = 1024;  // the network's N
   int threads = 2;
   PredictionFilterConfig filter;  // voxel_size is set by the caller (the fusion's voxel)
 
