@@ -21,11 +21,16 @@ SCENE = os.path.join(HERE, "..", "mission_two_robots", "scene.yaml")
 def decisions(rows):
     out = []
     for r in rows:
-        view = ()
-        if r["status"] == "chosen":  # identical views: same candidate, same place (to 1 cm)
-            view = (int(r["view_index"]),) + tuple(round(float(r[k]), 2) for k in ("view_x", "view_y", "view_z"))
+        view = (int(r["view_index"]),) if r["status"] == "chosen" else ()
         out.append((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"])) + view)
     return sorted(out)
+
+
+def positions(rows):
+    """Chosen view positions by (robot, round): compared to 1 cm, not rounded (the batch CSV
+    prints 6 significant digits, so rounding both could split a value at a rounding boundary)."""
+    return {(int(r["robot_id"]), int(r["round"])): [float(r[k]) for k in ("view_x", "view_y", "view_z")]
+            for r in rows if r["status"] == "chosen"}
 
 
 class RosBatchAgreement(unittest.TestCase):
@@ -41,6 +46,10 @@ class RosBatchAgreement(unittest.TestCase):
                 batch = list(csv.DictReader(f))
             self.assertGreaterEqual(sum(r["status"] == "chosen" for r in ros), 2)
             self.assertEqual(decisions(ros), decisions(batch))
+            pr, pb = positions(ros), positions(batch)
+            self.assertEqual(sorted(pr), sorted(pb))
+            for key in pr:  # identical views: same candidate, same place (to 1 cm)
+                self.assertLess(max(abs(a - b) for a, b in zip(pr[key], pb[key])), 0.01, (key, pr[key], pb[key]))
             # Final team reconstruction: same points seen and CD.
             self.assertEqual(ros[-1]["team_points_seen"], batch[-1]["team_points_seen"])
             self.assertAlmostEqual(float(ros[-1]["cd_l2"]), float(batch[-1]["cd_l2"]), places=6)

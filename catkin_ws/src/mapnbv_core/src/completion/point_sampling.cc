@@ -1,5 +1,7 @@
 #include "mapnbv/completion/point_sampling.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -27,11 +29,24 @@ PointCloud padded(const PointCloud& in, int n, std::mt19937_64& rng) {
 }
 }  // namespace
 
-PointCloud farthestPointSample(const PointCloud& in, int n, std::uint64_t seed) {
-  check(in, n);
+PointCloud farthestPointSample(const PointCloud& in_any_order, int n, std::uint64_t seed) {
+  check(in_any_order, n);
   std::mt19937_64 rng(seed);
+  if (in_any_order.size() <= static_cast<std::size_t>(n)) return padded(in_any_order, n, rng);
+  // The subset is a function of the point set, not of its order: fused clouds hold the same
+  // points in another order when observations arrive in another order (ROS vs the batch
+  // runner), and the start is drawn by position. (Padding only repeats points, which a
+  // max-pooling encoder does not see.) NaNs sort last, so the order is strict and weak.
+  PointCloud in(in_any_order);
+  const auto less = [](float a, float b) { return (!std::isnan(a) && std::isnan(b)) || a < b; };
+  std::sort(in.begin(), in.end(), [&less](const Point& a, const Point& b) {
+    for (int k = 0; k < 3; ++k) {
+      if (less(a[k], b[k])) return true;
+      if (less(b[k], a[k])) return false;
+    }
+    return false;
+  });
   const std::size_t N = in.size();
-  if (N <= static_cast<std::size_t>(n)) return padded(in, n, rng);
 
   PointCloud out;
   out.reserve(n);
