@@ -17,12 +17,11 @@ first-record value of any of them (an upper bound of it, the same for all of the
 """
 
 import math
-import warnings
 from collections import OrderedDict, defaultdict
 
 import numpy as np
 
-from .stats import aggregate, finite, nanmean
+from .stats import aggregate, curve_bands, finite, nanmean
 from .tables import MISSION_KEY, ceiling_table, mission_key, object_key, strategy_view_spaces
 
 SERIES_METRICS = ("coverage", "coverage_strict", "fscore_strict", "cd_l2", "cd_l2_accuracy",
@@ -263,13 +262,4 @@ def distance_curves(series, metric, team_size, n_points=CURVE_POINTS):
         if v is not None:
             r = _row_of(m)
             by_strategy[r["strategy"]][object_key(r)].append(v)
-    out = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", category=RuntimeWarning)
-        for s, objs in by_strategy.items():
-            per_obj = {k: np.nanmean(np.vstack(a), axis=0) for k, a in sorted(objs.items())}
-            M = np.vstack(list(per_obj.values()))
-            out[s] = {"mean": np.nanmean(M, axis=0), "p25": np.nanpercentile(M, 25, axis=0),
-                      "p75": np.nanpercentile(M, 75, axis=0), "n_objects": len(per_obj),
-                      "per_object": per_obj}
-    return grid, out
+    return grid, curve_bands(by_strategy)

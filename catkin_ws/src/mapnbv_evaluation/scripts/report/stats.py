@@ -75,6 +75,13 @@ def team_curves(round_rows, metric, team_size):
     for m, vals in series.items():
         row = dict(zip(MISSION_KEY, m))
         by_strategy[row["strategy"]][object_key(row)].append(forward_fill(vals, last, first))
+    return np.arange(first, last + 1), curve_bands(by_strategy)
+
+
+def curve_bands(by_strategy):
+    """{strategy: {object: [curve, ...]}} -> per strategy: the mean curve over objects (each
+    object's curves averaged first), its 25/75 percentiles, the object count and the per-object
+    curves."""
     out = {}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", category=RuntimeWarning)
@@ -85,7 +92,7 @@ def team_curves(round_rows, metric, team_size):
                       "p25": np.nanpercentile(M, 25, axis=0),
                       "p75": np.nanpercentile(M, 75, axis=0),
                       "n_objects": len(per_obj), "per_object": per_obj}
-    return np.arange(first, last + 1), out
+    return out
 
 
 def improvement_pct(ours, base):
