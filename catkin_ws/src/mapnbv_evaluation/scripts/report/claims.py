@@ -40,13 +40,7 @@ MIN_OBJECTS = 3                    # fewer paired objects: no verdict
 
 def verdict_target(ours, target, tol):
     """Higher is better: matches within +-tol of target."""
-    if not finite(ours):
-        return "not measured"
-    if ours > target + tol:
-        return "exceeds"
-    if ours < target - tol:
-        return "falls short"
-    return "matches"
+    return verdict_range(ours, target, target, tol)
 
 
 def verdict_range(ours, lo, hi, tol):

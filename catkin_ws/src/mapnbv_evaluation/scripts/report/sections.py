@@ -328,10 +328,7 @@ class ClassicSections:
         for t in sizes:
             g = improvement_pct(cd("map_nbv", t), cd("centralized_optimal", t))
             vals.append((t, g))
-            v = "not measured"
-            if finite(g):
-                v = "matches" if abs(g) <= COMPARABLE_PCT else ("falls short" if g > 0
-                                                                 else "exceeds")
+            v = verdict_range(-g, 0.0, 0.0, COMPARABLE_PCT)  # g > 0: MAP-NBV worse
             rows.append(["(d) %d robots" % t, "MAP-NBV performs comparably to CO(c)-CP(c)-Optimal:"
                          " CD-l2 gap (map_nbv - optimal) / optimal", "\"comparably\" (no number; "
                          "within +-%g%% here)" % COMPARABLE_PCT,
@@ -346,10 +343,7 @@ class ClassicSections:
         for t in sizes:
             e = reduction_pct(cd("centralized_greedy", t), cd("map_nbv", t))
             vals.append((t, e))
-            v = "not measured"
-            if finite(e):
-                v = "matches" if abs(e) <= MARGINAL_PCT else ("falls short" if e > 0
-                                                               else "exceeds")
+            v = verdict_range(-e, 0.0, 0.0, MARGINAL_PCT)  # e > 0: greedy better
             rows.append(["(e) %d robots" % t, "CO(c)-CP(c)-Greedy only marginally better than "
                          "MAP-NBV: CD-l2 (map_nbv - greedy) / map_nbv", "\"marginally\" (no "
                          "number; within +-%g%% here)" % MARGINAL_PCT,
