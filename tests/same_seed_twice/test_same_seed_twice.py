@@ -27,26 +27,38 @@ def patient_config(folder):
     loaded machine: this mission has no faults, so a timeout here could only come from load, and
     would change the mission (the default waits are sized to notice faults quickly)."""
     shutil.copytree(os.path.join(REPO, "config"), folder)
-    path = os.path.join(folder, "planner.yaml")
-    with open(path) as f:
-        text = f.read()
-    for key in ("claim_timeout", "neighbour_timeout", "neighbour_observation_timeout", "prediction_timeout"):
-        text, n = re.subn(r"^%s: *[0-9.]+" % key, "%s: 120.0" % key, text, flags=re.M)
-        assert n == 1, "config/planner.yaml has no top-level %s" % key
-    with open(path, "w") as f:
-        f.write(text)
+    patient = {"planner.yaml": ("claim_timeout", "neighbour_timeout", "neighbour_observation_timeout",
+                                "prediction_timeout", "recapture_timeout"),
+               "segmentation.yaml": ("tf_timeout",)}  # a frame dropped for late tf is taken again
+    for name, keys in patient.items():
+        path = os.path.join(folder, name)
+        with open(path) as f:
+            text = f.read()
+        for key in keys:
+            text, n = re.subn(r"^%s: *[0-9.]+" % key, "%s: 120.0" % key, text, flags=re.M)
+            assert n == 1, "config/%s has no top-level %s" % (name, key)
+        with open(path, "w") as f:
+            f.write(text)
     return folder
 
 
 def timeout_table(out_dir):
-    """The report's table of timeouts per robot and kind (for a failure message)."""
+    """The report's table of timeouts per robot and kind, and the mission's warnings (for a
+    failure message: what could have made two runs differ)."""
     try:
         with open(os.path.join(out_dir, "summary.md")) as f:
             lines = f.read().splitlines()
     except OSError:
-        return "(no summary.md)"
+        lines = ["(no summary.md)"]
     at = [i for i, l in enumerate(lines) if "waits that ran out" in l]
-    return "\n".join(lines[at[0]:at[0] + 8]) if at else "(no timeout table)"
+    table = "\n".join(lines[at[0]:at[0] + 8]) if at else "(no timeout table)"
+    try:
+        with open(os.path.join(out_dir, "launch.log"), errors="replace") as f:
+            warnings = [l.rstrip() for l in f if "WARN" in l or "ERROR" in l]
+    except OSError:
+        warnings = ["(no launch.log)"]
+    return "%s\n%s: %d warnings and errors%s\n%s" % (table, out_dir, len(warnings), ", the first 20:" if warnings else "",
+                                                  "\n".join(warnings[:20]))
 
 
 def run_mission(out_dir, seed, config_dir):
@@ -72,13 +84,13 @@ class SameSeedTwice(unittest.TestCase):
             self.assertGreater(len(a), 2, a)
             self.assertTrue(any(r[2] == "chosen" for r in a), a)
             self.assertEqual((ta, tb), (0, 0), "wall-clock timeouts fired on a quiet machine:\n%s\n%s" % (why_a, why_b))
-            self.assertEqual(a, b)
+            self.assertEqual(a, b, "two quiet runs differ:\n%s\n%s" % (why_a, why_b))
             # Every core busy (at the mission's own priority) while the same mission runs again.
             load = [subprocess.Popen(["/usr/bin/python3", "-c", "while True: pass"], start_new_session=True)
                     for _ in range(os.cpu_count() or 2)]
             c, tc, why_c = run_mission(os.path.join(d, "c"), 3, config)
             self.assertEqual(tc, 0, "wall-clock timeouts fired under load: the mission may differ (%s)\n%s" % (c, why_c))
-            self.assertEqual(a, c, "the mission under load differs from the quiet one")
+            self.assertEqual(a, c, "the mission under load differs from the quiet one:\n%s\n%s" % (why_a, why_c))
         finally:
             for p in load:
                 stop(p)

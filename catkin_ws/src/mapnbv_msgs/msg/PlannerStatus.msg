@@ -25,3 +25,4 @@ uint32 timeouts_prediction             # no prediction of the fused cloud within
 uint32 timeouts_claims                 # lower-ID claims skipped after claim_timeout
 uint32 timeouts_barrier                # higher-ID decisions not heard within claim_timeout before moving
 uint32 timeouts_path                   # RRT-Connect queries cut by path_planner.max_time
+uint32 timeouts_recapture              # own capture taken but not fused within recapture_timeout: taken again

@@ -45,7 +45,7 @@ struct RobotRecord {
 
 std::uint32_t timeouts(const mapnbv_msgs::PlannerStatus& s) {
   return s.timeouts_observation + s.timeouts_neighbour_observations + s.timeouts_prediction + s.timeouts_claims +
-         s.timeouts_barrier + s.timeouts_path;
+         s.timeouts_barrier + s.timeouts_path + s.timeouts_recapture;
 }
 
 class MissionMonitor {
@@ -278,13 +278,13 @@ class MissionMonitor {
       total += timeouts(r.last);
     }
     s << "Wall-clock waits that ran out (planner_status; a loaded machine can change a mission through them): "
-      << total << " in all.\n\n| robot | own capture | subgraph captures | prediction | claims | round barrier | paths |\n"
-      << "|---|---|---|---|---|---|---|\n";
+      << total << " in all.\n\n| robot | own capture | subgraph captures | prediction | claims | round barrier | paths | recaptures |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
     for (int i = 0; i < num_robots_; ++i) {
       const auto& t = robots_[i].last;
       s << "| " << i << " | " << t.timeouts_observation << " | " << t.timeouts_neighbour_observations << " | "
         << t.timeouts_prediction << " | " << t.timeouts_claims << " | " << t.timeouts_barrier << " | " << t.timeouts_path
-        << " |\n";
+        << " | " << t.timeouts_recapture << " |\n";
     }
     s << "\n";
     return s.str();

@@ -261,6 +261,7 @@ class PlannerNodelet : public nodelet::Nodelet {
               NODELET_WARN("planner %d: capture %u was taken but is not fused after %.0f s; capturing again", robot_id_,
                            expected, recapture_timeout_);
               last_request = now;
+              ++timeouts_.recapture;
               capture_pub_.publish(std_msgs::Empty());
             }
             return false;
@@ -513,6 +514,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.timeouts_claims = timeouts_.claims;
     s.timeouts_barrier = timeouts_.barrier;
     s.timeouts_path = timeouts_.path;
+    s.timeouts_recapture = timeouts_.recapture;
     if (d) {
       s.max_gain = static_cast<std::uint32_t>(d->max_gain);
       s.planning_ms = d->planning_ms;
@@ -590,7 +592,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
   struct {  // wall-clock waits that ran out (planner_status reports them)
-    std::uint32_t observation = 0, neighbour_observations = 0, prediction = 0, claims = 0, barrier = 0, path = 0;
+    std::uint32_t observation = 0, neighbour_observations = 0, prediction = 0, claims = 0, barrier = 0, path = 0,
+                  recapture = 0;
   } timeouts_;
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
   mapnbv_msgs::OctomapBinary::ConstPtr octomap_;
