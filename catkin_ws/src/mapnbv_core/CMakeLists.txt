@@ -23,6 +23,7 @@ find_package(ompl REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
 find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 set(CORE_SOURCES
   src/common/config_reader.cc
@@ -63,6 +64,7 @@ set(CORE_SOURCES
   src/completion/network_predictor.cc
   src/completion/prediction_filter.cc
   src/completion/partial_views.cc
+  src/security/team_auth.cc
 )
 
 if(catkin_FOUND)
@@ -82,12 +84,12 @@ target_include_directories(mapnbv_core PUBLIC
   ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(mapnbv_core PRIVATE ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mapnbv_core PUBLIC ${OCTOMAP_LIBRARIES} yaml-cpp OpenMP::OpenMP_CXX Threads::Threads
-  PRIVATE embree assimp ${OMPL_LIBRARIES} ${QHULL_R_LIBRARY} opencv_core opencv_dnn)
+  PRIVATE embree assimp OpenSSL::Crypto ${OMPL_LIBRARIES} ${QHULL_R_LIBRARY} opencv_core opencv_dnn)
 target_compile_options(mapnbv_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Command-line tools (ROS-free): benchmarks and the mesh/partial-cloud utilities.
 foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info make_completion_data run_mission evaluate
-    benchmark_assignment view_space_ceiling evaluate_completion)
+    benchmark_assignment view_space_ceiling evaluate_completion team_key)
   add_executable(mapnbv_${tool} tools/${tool}.cc)
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
@@ -108,7 +110,7 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
-  test_view_assignment test_frontier test_view_spaces test_partial_views)
+  test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

@@ -9,6 +9,7 @@
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>yaml-cpp</depend>
+  <depend>openssl</depend>
   <build_depend>assimp</build_depend>
   <build_depend>embree</build_depend>
   <test_depend>gtest</test_depend>

@@ -41,6 +41,11 @@ target_link_libraries(mission_monitor mapnbv_ros ${catkin_LIBRARIES})
 add_executable(communication_relay src/communication_relay_node.cc)
 target_link_libraries(communication_relay mapnbv_ros ${catkin_LIBRARIES})
 
+# A hostile radio peer (forged, replayed and flooded team messages) for tests/adversary.
+add_executable(team_adversary src/team_adversary_node.cc)
+add_dependencies(team_adversary ${catkin_EXPORTED_TARGETS})
+target_link_libraries(team_adversary mapnbv_ros ${catkin_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
@@ -50,11 +55,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_fuzz_nodelets test/fuzz_nodelets.test test/test_fuzz_nodelets.cc)
   target_link_libraries(test_fuzz_nodelets mapnbv_ros ${catkin_LIBRARIES})
   add_dependencies(test_fuzz_nodelets mapnbv_ros_nodelets)
+  catkin_add_gtest(test_team_auth_ros test/test_team_auth_ros.cc)
+  target_link_libraries(test_team_auth_ros mapnbv_ros ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(test_team_auth_ros ${catkin_EXPORTED_TARGETS})
   catkin_add_gtest(test_visualization test/test_visualization.cc)
   target_link_libraries(test_visualization mapnbv_ros ${catkin_LIBRARIES} gtest_main)
 endif()
 
-install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node planner_node mission_monitor communication_relay
+install(TARGETS mapnbv_ros mapnbv_ros_nodelets simulator_node planner_node mission_monitor communication_relay team_adversary
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

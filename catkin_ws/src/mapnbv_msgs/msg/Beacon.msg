@@ -6,3 +6,4 @@ uint32 round                 # planning round the robot is in
 uint32 captures              # captures taken so far (neighbours wait for their observations)
 bool active                  # false once it has stopped (novelty reached)
 geometry_msgs/Pose pose
+Auth auth                    # signature (last: it covers everything above)

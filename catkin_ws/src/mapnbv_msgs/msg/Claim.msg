@@ -9,3 +9,4 @@ geometry_msgs/Pose view      # chosen view (base_link in world)
 float64 voxel_size           # metres; keys below are floor(p / voxel_size)
 int64[] voxels               # claimed voxel keys, packed 21 bits per axis (see mapnbv_ros/claims.h)
 uint32 gain
+Auth auth                    # signature (last: it covers everything above)

@@ -8,3 +8,4 @@ int64[] latest_sequence_per_robot  # index = robot id: newest capture sequence f
 uint32 points_seen               # voxels of the fused object cloud (|S|)
 uint32 rejected_inputs           # malformed or non-finite inputs dropped
 uint32 observations_resent      # own observations re-sent to neighbours whose digest lacked them
+InboxCounts inbox                # signed team messages: accepted and dropped, by reason

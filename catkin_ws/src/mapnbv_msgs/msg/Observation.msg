@@ -7,3 +7,4 @@ geometry_msgs/Point sensor_origin   # camera centre, world frame (OctoMap rays s
 sensor_msgs/PointCloud2 object_cloud   # object-only points (x, y, z float32)
 sensor_msgs/PointCloud2 scene_cloud    # decimated hits of any label: occupied ends of OctoMap rays
 sensor_msgs/PointCloud2 free_ray_ends  # ends of no-return rays: free space only
+Auth auth                    # signature (last: it covers everything above)

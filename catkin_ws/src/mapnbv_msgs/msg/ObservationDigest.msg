@@ -5,3 +5,4 @@ std_msgs/Header header
 uint32 robot_id
 uint32[] origins
 uint64[] sequences
+Auth auth                    # signature (last: it covers everything above)

@@ -26,3 +26,5 @@ uint32 timeouts_claims                 # lower-ID claims skipped after claim_tim
 uint32 timeouts_barrier                # higher-ID decisions not heard within claim_timeout before moving
 uint32 timeouts_path                   # RRT-Connect queries cut by path_planner.max_time
 uint32 timeouts_recapture              # own capture taken but not fused within recapture_timeout: taken again
+InboxCounts inbox                      # signed team messages (beacons, claims): accepted and dropped, by reason
+uint32[] absent                        # members that beacon but missed a claim or the barrier: not waited for until they claim again

@@ -14,6 +14,8 @@
   <arg name="rviz" default="false"/>  <!-- true: rviz with a generated team configuration -->
   <arg name="robots" default="true"/>  <!-- false: base station only; robots on their own hosts -->
   <arg name="lost_timeout" default="0.0"/>
+  <arg name="team_key" default=""/>  <!-- signed team messages: key file (empty: ~/.ros/mapnbv_team.key, created if missing) -->
+  <arg name="roster" default="$(eval str(list(range(int(arg('num_robots'))))))"/>  <!-- team IDs -->
   <arg name="profile" default=""/>  <!-- paper: the paper exactly (config/profiles/paper); empty: the defaults -->  <!-- s of silence before a robot counts as lost (0: neighbour_timeout) -->
   <include file="$(dirname)/sim_team.launch" pass_all_args="true"/>
   <node pkg="mapnbv_ros" type="mission_monitor" name="mission_monitor" output="screen" required="true">

@@ -11,6 +11,9 @@
   <arg name="results_dir" default=""/>
   <arg name="state_dir" default=""/>
   <arg name="profile" default=""/>  <!-- e.g. paper (config/profiles/<profile>); empty: the defaults -->
+  <arg name="team_key" default=""/>  <!-- the team key file, mode 0600 (mapnbv_team_key create); empty: ~/.ros/mapnbv_team.key -->
+  <arg name="roster" default="[]"/>  <!-- the team's robot IDs, e.g. "[0, 1, 2]" -->
+  <arg name="create_team_key" default="false"/>  <!-- a real team's key is provisioned, not made up here -->
   <arg name="depth_topic" default="/camera/depth/image_rect_raw"/>   <!-- 16UC1 mm or 32FC1 m -->
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
   <arg name="mask_topic" default="/camera/mask"/>                    <!-- mono8, with use_mask -->
@@ -26,6 +29,9 @@
     <arg name="model_path" value="$(arg model_path)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="state_dir" value="$(arg state_dir)"/>
+    <arg name="team_key" value="$(arg team_key)"/>
+    <arg name="roster" value="$(arg roster)"/>
+    <arg name="create_team_key" value="$(arg create_team_key)"/>
   </include>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="robot_interface" args="load mapnbv_ros/RobotInterface manager" output="screen">

@@ -17,6 +17,8 @@
   <arg name="results_dir" default=""/>
   <arg name="rviz" default="false"/>
   <arg name="robots" default="true"/>
+  <arg name="team_key" default=""/>  <!-- signed team messages: key file (empty: ~/.ros/mapnbv_team.key, created if missing) -->
+  <arg name="roster" default="$(eval str(list(range(int(arg('num_robots'))))))"/>  <!-- team IDs -->
   <arg name="profile" default=""/>  <!-- e.g. paper: config/profiles/<profile>/ over the planner and prediction YAML -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="mapnbv_ros" type="simulator_node" name="simulator" output="screen" required="true">
@@ -43,5 +45,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scene" value="$(arg scene)"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="team_key" value="$(arg team_key)"/>
+    <arg name="roster" value="$(arg roster)"/>
   </include>
 </launch>

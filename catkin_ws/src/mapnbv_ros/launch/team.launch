@@ -11,6 +11,9 @@
   <arg name="rviz" default="false"/>
   <arg name="scene" default=""/>
   <arg name="profile" default=""/>
+  <arg name="team_key" default=""/>  <!-- robot.launch: signed team messages -->
+  <arg name="create_team_key" default="true"/>
+  <arg name="roster" default="$(eval str(list(range(int(arg('num_robots'))))))"/>
   <node if="$(eval arg('rviz') and arg('id') == 0)" pkg="mapnbv_ros" type="rviz_launcher.py" name="rviz"
         output="screen" args="--robots $(arg num_robots) --object-size $(arg object_size) --scene '$(arg scene)'"/>
   <include file="$(dirname)/robot.launch">
@@ -21,6 +24,9 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="team_key" value="$(arg team_key)"/>
+    <arg name="create_team_key" value="$(arg create_team_key)"/>
+    <arg name="roster" value="$(arg roster)"/>
   </include>
   <include file="$(dirname)/team.launch" if="$(eval arg('id') + 1 &lt; arg('num_robots'))">
     <arg name="num_robots" value="$(arg num_robots)"/>
@@ -31,5 +37,8 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="team_key" value="$(arg team_key)"/>
+    <arg name="create_team_key" value="$(arg create_team_key)"/>
+    <arg name="roster" value="$(arg roster)"/>
   </include>
 </launch>

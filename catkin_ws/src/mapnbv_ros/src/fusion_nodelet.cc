@@ -13,6 +13,10 @@
 // octomap_occupied (latched PointCloud2 of the occupied cells' centres at the OctoMap's
 // resolution, world frame; built every ~visualization/octomap_every updates while someone
 // listens, at most ~visualization/max_cells cells).
+// Team messages (observations, digests) are signed going out and verified coming in
+// (~security, config/security.yaml; team_auth_ros.h): unsigned, forged, replayed, non-roster and
+// over-limit ones are dropped and counted in fusion_status.inbox. Each peer's first
+// ~security/max_observations_per_peer observations are fused, later ones dropped.
 #include <mapnbv_msgs/FusionStatus.h>
 #include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/ObservationDigest.h>
@@ -28,6 +32,7 @@
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/team_auth_ros.h"
 #include "mapnbv_ros/visualization.h"
 
 namespace mapnbv_ros {
@@ -37,6 +42,7 @@ class FusionNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mapnbv::FusionConfig config;
+    mapnbv::TeamAuthConfig security;
     try {
       mapnbv::ConfigReader params = paramReader(pnh);
       params.require("robot_id", &robot_id_);
@@ -55,6 +61,8 @@ class FusionNodelet : public nodelet::Nodelet {
       vis.checkRange("octomap_every", occupied_every_, 0, 1000000);  // 0: never
       vis.checkNonNegative("max_cells", max_cells);
       occupied_max_cells_ = static_cast<std::size_t>(max_cells);
+      mapnbv::ConfigReader sec = params.child("security");
+      security = mapnbv::TeamAuthConfig::fromConfig(sec);
       params.rejectUnknownKeys();
       params.checkNonNegative("robot_id", robot_id_);
       params.checkRange("octomap_every", octomap_every_, 1, 1000000);
@@ -63,6 +71,12 @@ class FusionNodelet : public nodelet::Nodelet {
       params.checkRange("resend_batch", resend_batch_, 1, 100000);
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("fusion: %s", e.what());
+      throw;
+    }
+    try {
+      inbox_ = std::make_unique<TeamInbox>("fusion " + std::to_string(robot_id_), robot_id_, security);
+    } catch (const mapnbv::InputError& e) {
+      NODELET_FATAL("fusion: security: %s", e.what());
       throw;
     }
     fusion_ = std::make_unique<mapnbv::ObservationFusion>(config);
@@ -100,6 +114,12 @@ class FusionNodelet : public nodelet::Nodelet {
 
   void onObservation(const mapnbv_msgs::Observation::ConstPtr& msg, bool own) {
     if (!own && static_cast<int>(msg->robot_id) == robot_id_) return;  // our own, echoed back
+    if (!own) {
+      if (!inbox_->accept(*msg, msg->robot_id, "observations")) return;
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (fusion_->integrated().count({static_cast<int>(msg->robot_id), msg->sequence})) return;  // a copy
+      if (!inbox_->admitObservation(msg->robot_id)) return;
+    }
     if (own && static_cast<int>(msg->robot_id) != robot_id_) {
       NODELET_ERROR("fusion: own observation topic carries robot_id %u, expected %d; dropped", msg->robot_id, robot_id_);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -118,9 +138,16 @@ class FusionNodelet : public nodelet::Nodelet {
     if (own) {
       // The first send counts as one: a digest that crossed it in flight does not repeat it.
       last_resent_[msg->sequence] = ros::WallTime::now();
-      share_pub_.publish(msg);
+      share(msg);
     }
     publishNewState(msg->header.stamp);
+  }
+
+  // Own observations go out signed, each copy with a counter of its own (a re-send is new).
+  void share(const mapnbv_msgs::Observation::ConstPtr& msg) {
+    auto out = boost::make_shared<mapnbv_msgs::Observation>(*msg);
+    inbox_->sign(out.get(), "observations");
+    share_pub_.publish(out);
   }
 
   // Converts and fuses one observation (lock held); false if rejected or already fused.
@@ -213,10 +240,22 @@ class FusionNodelet : public nodelet::Nodelet {
     s.points_seen = static_cast<uint32_t>(fusion_->pointsSeen());
     s.rejected_inputs = rejected_;
     s.observations_resent = static_cast<std::uint32_t>(resent_);
+    s.inbox = inbox_->counts();
+    last_status_ = s;
     status_pub_.publish(s);
   }
 
+  // Drops change no fused state, so the status also goes out again when only they changed.
+  void republishStatusIfDropped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const mapnbv_msgs::InboxCounts c = inbox_->counts();
+    if (c == last_status_.inbox) return;
+    last_status_.inbox = c;
+    status_pub_.publish(last_status_);
+  }
+
   void sendDigest() {
+    republishStatusIfDropped();
     mapnbv_msgs::ObservationDigest d;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -227,12 +266,14 @@ class FusionNodelet : public nodelet::Nodelet {
         d.sequences.push_back(k.second);
       }
     }
+    inbox_->sign(&d, "digests");
     digest_pub_.publish(d);
   }
 
   // A neighbour's digest: re-send the own observations it has not fused.
   void onDigest(const mapnbv_msgs::ObservationDigest& d) {
     if (static_cast<int>(d.robot_id) == robot_id_) return;
+    if (!inbox_->accept(d, d.robot_id, "digests")) return;
     if (d.origins.size() != d.sequences.size()) {
       NODELET_ERROR("fusion: digest from robot %u has %zu origins but %zu sequences; ignored", d.robot_id,
                     d.origins.size(), d.sequences.size());
@@ -257,7 +298,7 @@ class FusionNodelet : public nodelet::Nodelet {
       }
       resent_ += resend.size();
     }
-    for (const auto& m : resend) share_pub_.publish(m);
+    for (const auto& m : resend) share(m);
     if (!resend.empty())
       NODELET_DEBUG("fusion %d: re-sent %zu observations robot %u lacks", robot_id_, resend.size(), d.robot_id);
   }
@@ -284,6 +325,8 @@ class FusionNodelet : public nodelet::Nodelet {
   std::size_t occupied_max_cells_ = 200000;
   bool occupied_stale_ = false;  // the published octomap_occupied is older than the map
   std::unique_ptr<mapnbv::ObservationFusion> fusion_;
+  std::unique_ptr<TeamInbox> inbox_;
+  mapnbv_msgs::FusionStatus last_status_;
   ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_, occupied_pub_;
   ros::Subscriber own_sub_, neighbour_sub_;
   std::mutex mutex_;

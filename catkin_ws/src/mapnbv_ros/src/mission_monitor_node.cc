@@ -286,6 +286,17 @@ class MissionMonitor {
         << t.timeouts_prediction << " | " << t.timeouts_claims << " | " << t.timeouts_barrier << " | " << t.timeouts_path
         << " | " << t.timeouts_recapture << " |\n";
     }
+    s << "\nTeam messages the planners' inboxes dropped (beacons and claims; security.yaml, fusion_status has the "
+         "observations'):\n\n| robot | accepted | unsigned | forged | replayed | outside the roster | over rate | "
+         "treated as absent |\n|---|---|---|---|---|---|---|---|\n";
+    for (int i = 0; i < num_robots_; ++i) {
+      const auto& n = robots_[i].last.inbox;
+      std::string absent;
+      for (auto k : robots_[i].last.absent) absent += (absent.empty() ? "" : ", ") + std::to_string(k);
+      s << "| " << i << " | " << n.accepted << " | " << n.dropped_unsigned << " | " << n.dropped_forged << " | "
+        << n.dropped_replayed << " | " << n.dropped_not_in_roster << " | " << n.dropped_over_rate << " | "
+        << (absent.empty() ? "-" : absent) << " |\n";
+    }
     s << "\n";
     return s.str();
   }

@@ -5,6 +5,9 @@
 //  not come within claim_timeout is skipped with a warning); decide (core NbvPlanner); broadcast
 //  the claim; send the goal; wait for arrival and capture.
 // The subgraph is the set of robots whose beacons arrive (the relay delivers only in range).
+// Beacons and claims are signed going out and verified coming in (~security; team_auth_ros.h).
+// A member that beacons but misses a claim (or the round barrier) is treated as absent until
+// it claims again: a peer that stopped deciding costs one claim_timeout, not one per round.
 //
 // Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
 // inbox/beacons. With ~resend_claims the latest claim goes out again with every beacon (lossy
@@ -33,6 +36,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "mapnbv/common/transforms.h"
@@ -45,6 +49,7 @@
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/team_auth_ros.h"
 #include "mapnbv_ros/visualization.h"
 
 namespace mapnbv_ros {
@@ -103,6 +108,8 @@ class PlannerNodelet : public nodelet::Nodelet {
         config_.visibility.point_spacing = config_.voxel_size;
       }
       planner.rejectUnknownKeys();
+      mapnbv::ConfigReader sec = p.child("security");
+      const mapnbv::TeamAuthConfig security = mapnbv::TeamAuthConfig::fromConfig(sec);
       p.rejectUnknownKeys();
       p.checkNonNegative("robot_id", robot_id_);
       p.checkOneOf("motion_mode", motion_mode_, {"teleport", "fly"});
@@ -116,6 +123,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.checkPositive("beacon_period", beacon_period_);
       p.checkPositive("recapture_timeout", recapture_timeout_);
       planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
+      inbox_ = std::make_unique<TeamInbox>("planner " + std::to_string(robot_id_), robot_id_, security);
       if (!state_dir_.empty()) {
         store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
         restoreState();
@@ -147,10 +155,17 @@ class PlannerNodelet : public nodelet::Nodelet {
       update([&] { state_ = *m; have_state_ = true; });
     }));
     subs_.push_back(nh.subscribe<mapnbv_msgs::Claim>("inbox/claims", 50, [this](const mapnbv_msgs::Claim::ConstPtr& m) {
-      update([&] { claims_[{static_cast<int>(m->robot_id), static_cast<int>(m->round)}] = m; });
+      const int k = static_cast<int>(m->robot_id);
+      if (k == robot_id_ || !inbox_->accept(*m, m->robot_id, "claims")) return;
+      // Only each member's newest round is ever used (newestClaim): one claim per peer is kept.
+      update([&] {
+        auto& c = claims_[k];
+        if (!c || m->round >= c->round) c = m;
+        if (absent_.erase(k)) NODELET_INFO("planner %d: robot %d claims again; back in the subgraph", robot_id_, k);
+      });
     }));
     subs_.push_back(nh.subscribe<mapnbv_msgs::Beacon>("inbox/beacons", 50, [this](const mapnbv_msgs::Beacon::ConstPtr& m) {
-      if (static_cast<int>(m->robot_id) == robot_id_) return;
+      if (static_cast<int>(m->robot_id) == robot_id_ || !inbox_->accept(*m, m->robot_id, "beacons")) return;
       update([&] { neighbours_[static_cast<int>(m->robot_id)] = {*m, ros::WallTime::now()}; });
     }));
     beacon_timer_ = nh.createWallTimer(ros::WallDuration(beacon_period_), [this](const ros::WallTimerEvent&) { sendBeacon(); });
@@ -201,6 +216,7 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   bool inRange(int id) const {
     if (id == robot_id_) return true;
+    if (absent_.count(id)) return false;
     auto it = neighbours_.find(id);
     return it != neighbours_.end() && (ros::WallTime::now() - it->second.received).toSec() <= neighbour_timeout_;
   }
@@ -225,6 +241,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       b.active = !stopped_;
       b.pose = state_.pose;
     }
+    inbox_->sign(&b, "beacons");
     beacon_pub_.publish(b);
     // The latest claim again with every beacon: a lossy link loses copies, not decisions.
     mapnbv_msgs::Claim c;
@@ -233,6 +250,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (!resend_claims_ || !have_claim_ || stopped_) return;
       c = last_claim_;
     }
+    inbox_->sign(&c, "claims");  // a counter of its own: the receivers' replay check passes it
     claim_pub_.publish(c);
   }
 
@@ -284,11 +302,19 @@ class PlannerNodelet : public nodelet::Nodelet {
         }
         return true;
       });
+      if (!all_in) {
+        ++timeouts_.neighbour_observations;
+        std::string late;
+        for (int k : members) {
+          if (k == robot_id_ || !inRange(k)) continue;
+          const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
+          if (capturesUpToLatest(k) < (b.active ? expected : std::min<std::int64_t>(expected, b.captures)))
+            late += (late.empty() ? "" : ", ") + std::to_string(k);
+        }
+        NODELET_WARN("planner %d: round %u observations of robot(s) %s did not arrive within %.1f s", robot_id_, round_,
+                     late.c_str(), neighbour_observation_timeout_);
+      }
       dropSilent(&members);
-      if (!all_in) ++timeouts_.neighbour_observations;
-      if (!all_in)
-        NODELET_WARN("planner %d: round %u observations of some subgraph members did not arrive within %.1f s",
-                     robot_id_, round_, neighbour_observation_timeout_);
       const std::size_t points_now = fusion_.points_seen;
       const double novelty = stopping_.novelty(points_before_, points_now);
       if (round_ > 0 && stopping_.shouldStop(points_before_, points_now, static_cast<int>(round_))) {
@@ -319,40 +345,39 @@ class PlannerNodelet : public nodelet::Nodelet {
       // In a subgraph that formed from robots at different rounds, a neighbour's decision for
       // this round or a later one is its current intention: use its newest such claim.
       const int round = static_cast<int>(round_);
-      auto newestClaim = [&](int k) {
-        auto it = claims_.lower_bound({k + 1, -1});
-        if (it == claims_.begin()) return claims_.end();
-        --it;
-        return it->first.first == k && it->first.second >= round ? it : claims_.end();
+      auto newestClaim = [&](int k) -> mapnbv_msgs::Claim::ConstPtr {
+        auto it = claims_.find(k);
+        return it != claims_.end() && static_cast<int>(it->second->round) >= round ? it->second : nullptr;
       };
       waitFor(l, claim_timeout_, [&] {
         for (int k : lower)
-          if (inRange(k) && newestClaim(k) == claims_.end()) return false;
+          if (inRange(k) && !newestClaim(k)) return false;
         return true;
       });
       // Gone silent while we waited, and no claim: out of the subgraph, not a missed claim.
       lower.erase(std::remove_if(lower.begin(), lower.end(),
-                                 [&](int k) { return !inRange(k) && newestClaim(k) == claims_.end(); }),
+                                 [&](int k) { return !inRange(k) && !newestClaim(k); }),
                   lower.end());
       members.erase(std::remove_if(members.begin(), members.end(),
-                                   [&](int k) { return k < robot_id_ && !inRange(k) && newestClaim(k) == claims_.end(); }),
+                                   [&](int k) { return k < robot_id_ && !inRange(k) && !newestClaim(k); }),
                     members.end());
       std::vector<mapnbv::Claim> claims;
       std::vector<std::uint32_t> used, missed;
       for (int k : lower) {
-        auto it = newestClaim(k);
-        if (it == claims_.end()) {
+        const mapnbv_msgs::Claim::ConstPtr claim = newestClaim(k);
+        if (!claim) {
           missed.push_back(k);
           ++timeouts_.claims;
-          NODELET_WARN("planner %d: no claim of robot %d for round >= %d within %.1f s; skipped", robot_id_, k,
-                       round, claim_timeout_);
+          absent_.insert(k);
+          NODELET_WARN("planner %d: no claim of robot %d for round >= %d within %.1f s; skipped, and not waited for "
+                       "again until it claims", robot_id_, k, round, claim_timeout_);
           continue;
         }
         used.push_back(k);
         mapnbv::Claim c;
         c.robot_id = k;
         c.round = round;
-        for (auto v : it->second->voxels) c.voxels.push_back(mapnbv::unpackVoxelKey(v));
+        for (auto v : claim->voxels) c.voxels.push_back(mapnbv::unpackVoxelKey(v));
         claims.push_back(std::move(c));
       }
       // Decide on copies, without holding the lock.
@@ -402,12 +427,18 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
       if (!waitFor(l, claim_timeout_, [&] {
             for (int k : higher)
-              if (inRange(k) && newestClaim(k) == claims_.end()) return false;
+              if (inRange(k) && !newestClaim(k)) return false;
             return true;
           }) && running_ && ros::ok()) {
         ++timeouts_.barrier;
-        NODELET_WARN("planner %d: higher-ID members did not decide round %d within %.1f s; moving on", robot_id_, round,
-                     claim_timeout_);
+        std::string late;
+        for (int k : higher)
+          if (inRange(k) && !newestClaim(k)) {
+            absent_.insert(k);
+            late += (late.empty() ? "" : ", ") + std::to_string(k);
+          }
+        NODELET_WARN("planner %d: robot(s) %s did not decide round %d within %.1f s; moving on, and not waiting for "
+                     "them again until they claim", robot_id_, late.c_str(), round, claim_timeout_);
       }
       ++round_;
       saveState();
@@ -491,6 +522,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     }
     last_claim_ = c;
     have_claim_ = true;
+    inbox_->sign(&c, "claims");
     claim_pub_.publish(c);
   }
 
@@ -515,6 +547,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.timeouts_barrier = timeouts_.barrier;
     s.timeouts_path = timeouts_.path;
     s.timeouts_recapture = timeouts_.recapture;
+    s.inbox = inbox_->counts();
+    s.absent.assign(absent_.begin(), absent_.end());
     if (d) {
       s.max_gain = static_cast<std::uint32_t>(d->max_gain);
       s.planning_ms = d->planning_ms;
@@ -597,7 +631,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   } timeouts_;
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
   mapnbv_msgs::OctomapBinary::ConstPtr octomap_;
-  std::map<std::pair<int, int>, mapnbv_msgs::Claim::ConstPtr> claims_;
+  std::map<int, mapnbv_msgs::Claim::ConstPtr> claims_;  // each member's newest claim
+  std::set<int> absent_;  // beacon, but missed a claim or the barrier: out until it claims again
+  std::unique_ptr<TeamInbox> inbox_;
   std::map<int, NeighbourInfo> neighbours_;
 };
 
