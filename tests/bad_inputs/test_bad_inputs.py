@@ -106,6 +106,33 @@ class NodesRejectBadInput(unittest.TestCase):
         self.assertNotEqual(code, 0, out)
         self.assertIn("lambda", out)
 
+    def test_team_key_files(self):
+        # A key file that others can read is refused, naming the file and the fix; so is a
+        # missing one (a real robot's key is provisioned, never made up) and a malformed one.
+        key = os.path.join(self.dir, "team.key")
+        with open(key, "w") as f:
+            f.write("1 " + "ab" * 32 + "\n")
+        os.chmod(key, 0o644)
+        code, out = self.run_node("planner_node", "planner_key_mode", "_robot_id:=0", "_security/key_file:=" + key)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn(key, out)
+        self.assertIn("0644", out)
+        self.assertIn("chmod 600", out)
+        code, out = self.run_node("planner_node", "planner_key_missing", "_robot_id:=0",
+                                  "_security/key_file:=" + key + ".absent")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("team.key.absent", out)
+        self.assertIn("mapnbv_team_key create", out)
+        with open(key, "w") as f:
+            f.write("1 not-a-key\n")
+        os.chmod(key, 0o600)
+        code, out = self.run_node("planner_node", "planner_key_bad", "_robot_id:=0", "_security/key_file:=" + key)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("line 1", out)
+        code, out = self.run_node("planner_node", "planner_no_key", "_robot_id:=0")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("key_file", out)
+
     def test_relay_parameters(self):
         code, out = self.run_node("communication_relay", "relay_loss", "_num_robots:=2", "_loss:=1.5")
         self.assertNotEqual(code, 0, out)

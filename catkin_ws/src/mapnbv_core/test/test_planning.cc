@@ -329,3 +329,45 @@ TEST(CommunicationGraph, PartitionsBeginAndEndOnWhatTheMissionDoes) {
   EXPECT_TRUE(f.update(20.0));
   EXPECT_FALSE(f.partitions()[0].active(20.0));
 }
+
+// A decision prepared before the claims arrive and completed after them is the decision made
+// with the claims from the start, whatever the claims: one preparation serves any of them.
+TEST(NbvSelection, PreparedBeforeTheClaimsDecidesAsWithThem) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
+  NbvPlanner planner(smallPlannerConfig());
+  const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
+  const Transform here = views[3].pose();
+  PointCloud observed;  // a cap already seen
+  for (const auto& p : predicted)
+    if (p.x() > 0.6f) observed.push_back(p);
+  const PreparedDecision prepared = planner.prepare(here, observed, predicted, nullptr);
+  ASSERT_EQ(prepared.candidates.size(), views.size());
+  const auto fresh = planner.evaluateGains(views, observed, predicted, {});
+  std::vector<std::vector<Claim>> claim_sets(1);  // none
+  for (int taken : {3, 4, 9}) {  // lower IDs took the nearest views, one after another
+    Claim c;
+    c.robot_id = static_cast<int>(claim_sets.size()) - 1;
+    c.voxels = fresh[taken].new_voxels;
+    claim_sets.push_back(claim_sets.back());
+    claim_sets.back().push_back(c);
+  }
+  std::vector<int> chosen;
+  for (const auto& claims : claim_sets) {
+    const NbvDecision a = planner.decide(prepared, claims);
+    const NbvDecision b = planner.decide(here, observed, predicted, nullptr, claims);
+    ASSERT_EQ(a.status, b.status);
+    ASSERT_EQ(a.index, b.index);
+    EXPECT_EQ(a.max_gain, b.max_gain);
+    const auto gains = planner.evaluateGains(views, observed, predicted, claims);
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      EXPECT_EQ(a.candidates[k].gain, b.candidates[k].gain);
+      EXPECT_EQ(a.candidates[k].gain, gains[k].gain);
+      EXPECT_EQ(a.candidates[k].new_voxels, gains[k].new_voxels);  // the claim it would broadcast
+    }
+    EXPECT_GT(a.prepare_ms, 0.0);
+    EXPECT_DOUBLE_EQ(a.planning_ms, a.prepare_ms + a.select_ms);
+    chosen.push_back(a.index);
+  }
+  // The claims did change the decisions (else this test shows nothing).
+  EXPECT_NE(chosen.front(), chosen.back());
+}

@@ -61,14 +61,14 @@ class FusionNodelet : public nodelet::Nodelet {
       vis.checkRange("octomap_every", occupied_every_, 0, 1000000);  // 0: never
       vis.checkNonNegative("max_cells", max_cells);
       occupied_max_cells_ = static_cast<std::size_t>(max_cells);
-      mapnbv::ConfigReader sec = params.child("security");
-      security = mapnbv::TeamAuthConfig::fromConfig(sec);
+      mapnbv::ConfigReader sec = params.child("security");  // read last: fusion's own mistakes first
       params.rejectUnknownKeys();
       params.checkNonNegative("robot_id", robot_id_);
       params.checkRange("octomap_every", octomap_every_, 1, 1000000);
       params.checkNonNegative("digest_period", digest_period_);  // 0: no digests, no repair
       params.checkNonNegative("resend_period", resend_period_);
       params.checkRange("resend_batch", resend_batch_, 1, 100000);
+      security = mapnbv::TeamAuthConfig::fromConfig(sec);
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("fusion: %s", e.what());
       throw;

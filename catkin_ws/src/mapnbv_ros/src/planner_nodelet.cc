@@ -1,9 +1,11 @@
 // MAP-NBV planner nodelet, one per robot (paper Algorithm 1, decentralized):
 //  each round t: wait until the own capture t and the subgraph's observations of round t are
 //  fused; stop when novelty |S_{t-1}|/|S_t| > tau; wait for the prediction of the fused cloud;
-//  wait for the claims of the lower-ID members of the communication subgraph (a claim that does
-//  not come within claim_timeout is skipped with a warning); decide (core NbvPlanner); broadcast
-//  the claim; send the goal; wait for arrival and capture.
+//  prepare the decision (candidate views and what each would see: NbvPlanner::prepare, while
+//  the lower IDs decide); wait for the claims of the lower-ID members of the communication
+//  subgraph (a claim that does not come within claim_timeout is skipped with a warning); select
+//  (NbvPlanner::decide on the prepared views and the claims); broadcast the claim; send the
+//  goal; wait for arrival and capture.
 // The subgraph is the set of robots whose beacons arrive (the relay delivers only in range).
 // Beacons and claims are signed going out and verified coming in (~security; team_auth_ros.h).
 // A member that beacons but misses a claim (or the round barrier) is treated as absent until
@@ -108,8 +110,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         config_.visibility.point_spacing = config_.voxel_size;
       }
       planner.rejectUnknownKeys();
-      mapnbv::ConfigReader sec = p.child("security");
-      const mapnbv::TeamAuthConfig security = mapnbv::TeamAuthConfig::fromConfig(sec);
+      mapnbv::ConfigReader sec = p.child("security");  // read last: the planner's own mistakes first
       p.rejectUnknownKeys();
       p.checkNonNegative("robot_id", robot_id_);
       p.checkOneOf("motion_mode", motion_mode_, {"teleport", "fly"});
@@ -123,7 +124,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.checkPositive("beacon_period", beacon_period_);
       p.checkPositive("recapture_timeout", recapture_timeout_);
       planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
-      inbox_ = std::make_unique<TeamInbox>("planner " + std::to_string(robot_id_), robot_id_, security);
+      inbox_ = std::make_unique<TeamInbox>("planner " + std::to_string(robot_id_), robot_id_,
+                                           mapnbv::TeamAuthConfig::fromConfig(sec));
       if (!state_dir_.empty()) {
         store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
         restoreState();
@@ -338,6 +340,38 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_WARN("planner %d: no prediction for the fused cloud after %.0f s: planning on the observation", robot_id_,
                      prediction_timeout_);
       }
+      // Prepare the decision on copies of this fusion state, without holding the lock: the
+      // visibility of every candidate view needs no claims, so it runs while the lower IDs decide
+      // (nbv_planner.h); only the selection waits for their claims.
+      const auto observed_msg = fused_;
+      const auto predicted_msg = predicted_ && predicted_->header.stamp == fused_->header.stamp ? predicted_ : fused_;
+      const auto octomap_msg = octomap_;
+      mapnbv::Transform pose;
+      try {
+        pose = fromPose(state_.pose, "state.pose");
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR("planner %d: %s; waiting for a valid pose", robot_id_, e.what());
+        continue;
+      }
+      l.unlock();
+      bool ok = true;
+      std::unique_ptr<mapnbv::SceneOccupancy> occupancy;  // outlives `prepared`, which points to it
+      mapnbv::PreparedDecision prepared;
+      try {
+        const mapnbv::PointCloud observed = fromPointCloud2(*observed_msg, "fused_cloud");
+        const mapnbv::PointCloud predicted = fromPointCloud2(*predicted_msg, "predicted_cloud");
+        // The OctoMap serves the paths and keeps candidate views out of obstacles.
+        if (config_.distance == "path" && !octomap_msg) throw mapnbv::InputError("octomap", "no OctoMap received yet");
+        if (octomap_msg)
+          occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
+                                                         octomap_msg->resolution);
+        prepared = planner_->prepare(pose, observed, predicted, occupancy.get());
+      } catch (const mapnbv::InputError& e) {
+        NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, static_cast<int>(round_),
+                      e.what());
+        ok = false;
+      }
+      l.lock();
       // Claims of the lower-ID, still active members for this round.
       std::vector<int> lower;
       for (int k : members)
@@ -380,34 +414,17 @@ class PlannerNodelet : public nodelet::Nodelet {
         for (auto v : claim->voxels) c.voxels.push_back(mapnbv::unpackVoxelKey(v));
         claims.push_back(std::move(c));
       }
-      // Decide on copies, without holding the lock.
-      const auto observed_msg = fused_;
-      const auto predicted_msg = predicted_ && predicted_->header.stamp == fused_->header.stamp ? predicted_ : fused_;
-      const auto octomap_msg = octomap_;
-      mapnbv::Transform pose;
-      try {
-        pose = fromPose(state_.pose, "state.pose");
-      } catch (const mapnbv::InputError& e) {
-        NODELET_ERROR("planner %d: %s; waiting for a valid pose", robot_id_, e.what());
-        continue;
-      }
+      // Complete the decision with the claims, without holding the lock.
       l.unlock();
       mapnbv::NbvDecision decision;
-      bool ok = true;
-      try {
-        const mapnbv::PointCloud observed = fromPointCloud2(*observed_msg, "fused_cloud");
-        const mapnbv::PointCloud predicted = fromPointCloud2(*predicted_msg, "predicted_cloud");
-        // The OctoMap serves the paths and keeps candidate views out of obstacles.
-        std::unique_ptr<mapnbv::SceneOccupancy> occupancy;
-        if (config_.distance == "path" && !octomap_msg) throw mapnbv::InputError("octomap", "no OctoMap received yet");
-        if (octomap_msg)
-          occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
-                                                         octomap_msg->resolution);
-        decision = planner_->decide(pose, observed, predicted, occupancy.get(), claims);
-        timeouts_.path += decision.path_timeouts;
-      } catch (const mapnbv::InputError& e) {
-        NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());
-        ok = false;
+      if (ok) {
+        try {
+          decision = planner_->decide(prepared, claims);
+          timeouts_.path += decision.path_timeouts;
+        } catch (const mapnbv::InputError& e) {
+          NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, round, e.what());
+          ok = false;
+        }
       }
       publishMarkers(ok ? decision : mapnbv::NbvDecision{}, pose.translation(), round);
       l.lock();

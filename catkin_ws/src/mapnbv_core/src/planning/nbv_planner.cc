@@ -76,17 +76,14 @@ NbvPlanner::NbvPlanner(const NbvPlannerConfig& config)
 
 Transform NbvPlanner::cameraPose(const CandidateView& v) const { return v.pose() * T_base_camera_; }
 
-std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<CandidateView>& views,
-                                                           const PointCloud& observed, const PointCloud& predicted_in,
-                                                           const std::vector<Claim>& claims,
-                                                           const SceneOccupancy* occupancy) const {
+std::vector<CandidateEvaluation> NbvPlanner::visibleUnobserved(const std::vector<CandidateView>& views,
+                                                               const PointCloud& observed, const PointCloud& predicted_in,
+                                                               const SceneOccupancy* occupancy) const {
   const bool discard = occupancy && config_.discard_free_space_predictions;
   const PointCloud kept = discard ? notKnownFree(predicted_in, *occupancy) : PointCloud{};
   const PointCloud& predicted = discard ? kept : predicted_in;
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
-  std::unordered_set<VoxelKey, VoxelKeyHash> claimed;
-  for (const auto& c : claims) claimed.insert(c.voxels.begin(), c.voxels.end());
   // Observed points occlude too: visibility runs on predicted + observed, gain counts predicted.
   PointCloud all = predicted;
   all.insert(all.end(), observed.begin(), observed.end());
@@ -103,7 +100,7 @@ std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<Can
     for (int i : vis) {
       if (i >= num_predicted) continue;
       const VoxelKey key = observed_voxels.keyOf(predicted[i]);
-      if (!observed_voxels.containsKey(key) && !claimed.count(key)) keys.insert(key);
+      if (!observed_voxels.containsKey(key)) keys.insert(key);
     }
     e.new_voxels.assign(keys.begin(), keys.end());
     // Sorted: the claim a robot broadcasts is then independent of hash order (determinism).
@@ -112,6 +109,30 @@ std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<Can
     });
     e.gain = e.new_voxels.size();
   }
+  return out;
+}
+
+namespace {
+// Removes the claimed voxels from each candidate's (sorted) new voxels; the order stays.
+void removeClaimed(const std::vector<Claim>& claims, std::vector<CandidateEvaluation>* candidates) {
+  if (claims.empty()) return;
+  std::unordered_set<VoxelKey, VoxelKeyHash> claimed;
+  for (const auto& c : claims) claimed.insert(c.voxels.begin(), c.voxels.end());
+  for (auto& e : *candidates) {
+    e.new_voxels.erase(std::remove_if(e.new_voxels.begin(), e.new_voxels.end(),
+                                      [&](const VoxelKey& k) { return claimed.count(k) > 0; }),
+                       e.new_voxels.end());
+    e.gain = e.new_voxels.size();
+  }
+}
+}  // namespace
+
+std::vector<CandidateEvaluation> NbvPlanner::evaluateGains(const std::vector<CandidateView>& views,
+                                                           const PointCloud& observed, const PointCloud& predicted,
+                                                           const std::vector<Claim>& claims,
+                                                           const SceneOccupancy* occupancy) const {
+  std::vector<CandidateEvaluation> out = visibleUnobserved(views, observed, predicted, occupancy);
+  removeClaimed(claims, &out);
   return out;
 }
 
@@ -138,18 +159,47 @@ PointCloud farSide(const PointCloud& observed, const Eigen::Vector3d& robot) {
 }
 }  // namespace
 
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
 NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
                                const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
+  return decide(prepare(current_pose, observed, predicted, occupancy), lower_id_claims);
+}
+
+PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointCloud& observed,
+                                     const PointCloud& predicted, const SceneOccupancy* occupancy) const {
   const auto t0 = std::chrono::steady_clock::now();
-  NbvDecision d = decideOn(current_pose, observed, predicted, occupancy, lower_id_claims);
+  PreparedDecision p;
+  p.pose = current_pose;
+  p.observed = observed;
+  p.occupancy = occupancy;
+  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
+  p.candidates = visibleUnobserved(views, observed, predicted, occupancy);
+  for (const auto& q : predicted) p.predicted_box.extend(q.cast<double>());
+  p.prepare_ms = msSince(t0);
+  return p;
+}
+
+NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PointCloud& observed = prepared.observed;
+  NbvDecision d = select(prepared, lower_id_claims);
+  double prepare_ms = prepared.prepare_ms;
   const bool negligible = d.status == NbvDecision::Status::kChosen &&
                           static_cast<double>(d.max_gain) < config_.fallback_min_gain * static_cast<double>(observed.size());
   if ((d.status != NbvDecision::Status::kChosen || negligible) && config_.fallback != "none" && !observed.empty()) {
     const std::string why = negligible ? "the best gain (" + std::to_string(d.max_gain) + " voxels) is negligible"
                             : d.status == NbvDecision::Status::kNoGain ? "no candidate view would see anything new"
                                                                        : "no candidate view with gain was reachable";
-    const PointCloud alternative = fallback_ ? fallback_->predict(observed) : farSide(observed, current_pose.translation());
-    NbvDecision f = decideOn(current_pose, observed, alternative, occupancy, lower_id_claims);
+    // The fallback depends on the claims (it is needed only when they leave nothing): prepared
+    // here, after them.
+    const PointCloud alternative = fallback_ ? fallback_->predict(observed) : farSide(observed, prepared.pose.translation());
+    const PreparedDecision again = prepare(prepared.pose, observed, alternative, prepared.occupancy);
+    NbvDecision f = select(again, lower_id_claims);
     if (f.status == NbvDecision::Status::kChosen && f.max_gain > d.max_gain) {
       f.fallback = why + std::string(" on the prediction; planned on ") + config_.fallback + " of the observation";
       f.paths_planned += d.paths_planned;
@@ -157,25 +207,25 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
       d = std::move(f);
     }
   }
-  d.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  d.select_ms = msSince(t0);
+  d.prepare_ms = prepare_ms;
+  d.planning_ms = d.prepare_ms + d.select_ms;
   return d;
 }
 
-NbvDecision NbvPlanner::decideOn(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
-                                 const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const {
+NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const {
   NbvDecision d;
-  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
-  d.candidates = evaluateGains(views, observed, predicted, lower_id_claims, occupancy);
-  const Eigen::Vector3d here = current_pose.translation();
+  d.candidates = prepared.candidates;
+  removeClaimed(lower_id_claims, &d.candidates);
+  const SceneOccupancy* occupancy = prepared.occupancy;
+  const Eigen::Vector3d here = prepared.pose.translation();
   for (auto& c : d.candidates) c.straight_line = (c.view.position - here).norm();
 
   std::unique_ptr<PathPlanner> planner;
   const bool use_paths = config_.distance == "path";
   if (use_paths) {
     if (!occupancy) throw InputError("occupancy", "path distances need the scene OctoMap");
-    Eigen::AlignedBox3d box;
-    for (const auto& p : predicted) box.extend(p.cast<double>());
-    planner = std::make_unique<PathPlanner>(*occupancy, box, config_.path);
+    planner = std::make_unique<PathPlanner>(*occupancy, prepared.predicted_box, config_.path);
   }
 
   std::vector<char> excluded(d.candidates.size(), 0);  // found unreachable

@@ -58,7 +58,7 @@ struct RoundRecord {
   ReconstructionMetrics team;   // union of all robots' fused clouds vs ground truth
   double distance_flown = 0.0;  // this robot, metres
   double planning_ms = 0.0;     // this robot's decision
-  double assignment_ms = 0.0;   // its decision group's, this round (sequential: the sum)
+  double assignment_ms = 0.0;   // its decision group's, this round (TeamRoundResult::decision_ms)
   bool assignment_optimal = true;
   std::size_t bytes_sent = 0;   // this robot, cumulative: observations and claims it broadcast
   std::size_t gain = 0, max_gain = 0;

@@ -23,6 +23,11 @@
 //    robot, facing it (for a compact object seen from one side this is its back; the footprint
 //    symmetries would mirror a one-sided patch about its own centre, and put views inside it);
 //    principal_symmetry and mirror: the predictors of those names.
+// A decision comes in two parts, so that a team's rounds scale: prepare() (candidate views and
+// the voxels each would see that the robot has not observed: the costly visibility) needs only
+// the robot's own fused state and prediction, and runs as soon as they are ready, in parallel
+// with the other robots; decide(prepared, claims) then removes what the lower IDs claimed and
+// selects, in milliseconds. Decisions are exactly those of doing both at once.
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,10 +94,22 @@ struct NbvDecision {
   double planning_ms = 0.0;
   int paths_planned = 0;
   int path_timeouts = 0;  // path queries cut by the planner's CPU-time cap (path_planner.max_time)
+  double prepare_ms = 0.0;  // of planning_ms: before the claims (visibility of every candidate)
+  double select_ms = 0.0;   // of planning_ms: after the claims (what a round waits for in ID order)
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }
   std::string describe() const;
+};
+
+// What a robot computes before its lower IDs' claims arrive (NbvPlanner::prepare).
+struct PreparedDecision {
+  Transform pose = Transform::Identity();
+  PointCloud observed;                          // for the fallback
+  const SceneOccupancy* occupancy = nullptr;    // not owned: must outlive decide()
+  std::vector<CandidateEvaluation> candidates;  // new_voxels: visible and unobserved, claims not yet removed
+  Eigen::AlignedBox3d predicted_box;            // the path planner's bounds
+  double prepare_ms = 0.0;
 };
 
 class NbvPlanner {
@@ -103,6 +120,10 @@ class NbvPlanner {
   // prediction (nothing to plan around).
   NbvDecision decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
                      const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
+  // The same decision in its two parts (see the top of this file).
+  PreparedDecision prepare(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
+                           const SceneOccupancy* occupancy) const;
+  NbvDecision decide(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const;
 
   // The gain part alone (also used by the centralized strategies). With `occupancy`, predicted
   // points in known-free space are discarded first (discard_free_space_predictions).
@@ -113,8 +134,10 @@ class NbvPlanner {
   Transform cameraPose(const CandidateView& v) const;
 
  private:
-  NbvDecision decideOn(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
-                       const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
+  NbvDecision select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const;
+  // Visible predicted voxels of each view that `observed` does not hold (sorted keys).
+  std::vector<CandidateEvaluation> visibleUnobserved(const std::vector<CandidateView>& views, const PointCloud& observed,
+                                                     const PointCloud& predicted, const SceneOccupancy* occupancy) const;
 
   NbvPlannerConfig config_;
   std::unique_ptr<Predictor> fallback_;

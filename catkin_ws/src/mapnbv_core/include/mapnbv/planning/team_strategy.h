@@ -88,7 +88,8 @@ struct RobotPlan {
 
 struct TeamRoundResult {
   std::vector<RobotPlan> plans;  // one per input robot, same order
-  double decision_ms = 0.0;      // the group's decision time (sequential: sum over robots)
+  double decision_ms = 0.0;      // the group's decision time (sequential greedy: the slowest robot's
+                                 // NbvPlanner::prepare plus every robot's select in ID order)
   bool optimal = true;           // false when a time budget cut an exact assignment
 };
 

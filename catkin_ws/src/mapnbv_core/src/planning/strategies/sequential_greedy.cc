@@ -2,6 +2,7 @@
 // order, predicts the object from what it knows and takes the nearest view among those with
 // gain >= lambda * max gain, not counting what the lower IDs claimed this round. They differ in
 // who shares observations, where the prediction comes from, and whether claims are counted.
+#include <algorithm>
 #include <chrono>
 
 #include "mapnbv/common/errors.h"
@@ -15,19 +16,33 @@ class SequentialGreedyStrategy : public TeamStrategy {
  public:
   explicit SequentialGreedyStrategy(const TeamStrategyConfig& c) : TeamStrategy(c), planner_(c.planner) {}
 
+  // Each robot prepares its decision (prediction aside: candidate views and what each would
+  // see) from its own state, as the ROS planners do in parallel on their own computers; then, in
+  // ID order, each removes the lower IDs' claims and selects. The round's decision time is that
+  // critical path: the slowest preparation plus the selections one after another.
   TeamRoundResult decideRound(const TeamRoundInput& in) override {
     TeamRoundResult out;
-    std::vector<Claim> claims;  // of the lower IDs of this group, this round
+    std::vector<std::shared_ptr<const PointCloud>> predictions;
+    std::vector<PreparedDecision> prepared;
     std::shared_ptr<const PointCloud> shared_prediction;  // central server: one prediction
+    double slowest_prepare = 0.0;
     for (const RobotInput& r : in.robots) {
       const PointCloud observed = r.fusion->objectCloud().points();
       if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
       std::shared_ptr<const PointCloud> predicted = shared_prediction;
       if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
       if (predictOncePerGroup()) shared_prediction = predicted;
-      const NbvDecision d = planner_.decide(r.pose, observed, *predicted, &r.fusion->occupancy(), claims);
+      prepared.push_back(planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy()));
+      predictions.push_back(predicted);
+      slowest_prepare = std::max(slowest_prepare, prepared.back().prepare_ms);
+    }
+    out.decision_ms = slowest_prepare;
+    std::vector<Claim> claims;  // of the lower IDs of this group, this round
+    for (std::size_t i = 0; i < in.robots.size(); ++i) {
+      const RobotInput& r = in.robots[i];
+      const NbvDecision d = planner_.decide(prepared[i], claims);
       RobotPlan p = planFromDecision(r.id, d);
-      p.prediction = predicted;
+      p.prediction = predictions[i];
       if (p.chosen() && in.robots.size() > 1) {
         const CandidateEvaluation& e = d.chosen();
         Claim c;
@@ -38,7 +53,7 @@ class SequentialGreedyStrategy : public TeamStrategy {
         p.claimed_voxels = c.voxels.size();
         claims.push_back(std::move(c));
       }
-      out.decision_ms += p.planning_ms;
+      out.decision_ms += d.select_ms;
       out.plans.push_back(std::move(p));
     }
     return out;
