@@ -24,6 +24,7 @@ planner:
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
     extent_percentile: 0.98   # centre, d_max and z range from this quantile of the prediction (1: the paper's max)
+    min_views_per_robot: 3    # at least this many ring views per team member (teams above 12: a finer azimuth step)
   visibility:
     type: hpr             # hpr (Katz et al. 2007) | zbuffer
     hpr_radius_exponent: 1.5

@@ -176,3 +176,42 @@ TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {
   for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap"})
     EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
 }
+
+// View spaces follow the team: at least 3 ring views per robot, on the same rings, evenly
+// spaced; teams the default rings can serve keep the paper's 36 views exactly.
+TEST(ViewSpaces, CandidatesGrowWithTheTeam) {
+  PointCloud object;  // a sphere of radius 5 m around (0, 0, 6)
+  for (int i = 0; i < 2000; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / 2000, r = std::sqrt(1.0 - z * z), phi = i * M_PI * (3.0 - std::sqrt(5.0));
+    object.push_back(Eigen::Vector3f(5.0 * r * std::cos(phi), 5.0 * r * std::sin(phi), 6.0 + 5.0 * z));
+  }
+  CandidateViewConfig c;
+  const auto paper = generateCandidateViews(object, c);
+  ASSERT_EQ(paper.size(), 36u);
+  for (int team : {2, 12}) {
+    c.team_size = team;
+    const auto same = generateCandidateViews(object, c);
+    ASSERT_EQ(same.size(), 36u) << team;
+    for (std::size_t k = 0; k < same.size(); ++k) EXPECT_EQ(same[k].position, paper[k].position);
+  }
+  for (int team : {13, 32}) {
+    c.team_size = team;
+    const auto views = generateCandidateViews(object, c);
+    EXPECT_GE(static_cast<int>(views.size()), 3 * team) << team;
+    EXPECT_LE(static_cast<int>(views.size()), 3 * team + 2) << team;  // rounded up per ring
+    const int per_ring = static_cast<int>(views.size()) / 3;
+    // Same rings (radius and height), evenly spaced azimuths.
+    for (int ring = 0; ring < 3; ++ring) {
+      const Eigen::Vector3d centre(0, 0, views[ring * per_ring].position.z());
+      const double r = (views[ring * per_ring].position - centre).norm();
+      EXPECT_NEAR(r, (paper[ring * 12].position - Eigen::Vector3d(0, 0, paper[ring * 12].position.z())).norm(), 1e-6);
+      for (int k = 1; k < per_ring; ++k) {
+        const Eigen::Vector3d a = views[ring * per_ring + k - 1].position, b = views[ring * per_ring + k].position;
+        EXPECT_NEAR((a - b).norm(), 2.0 * r * std::sin(M_PI / per_ring), 1e-4);  // centre: float points
+      }
+    }
+  }
+  c.team_size = 32;
+  c.min_views_per_robot = 0;  // off: the configured step
+  EXPECT_EQ(generateCandidateViews(object, c).size(), 36u);
+}

@@ -107,6 +107,7 @@ MissionRunner::MissionRunner(const MissionConfig& config)
   sc.planner.visibility.point_spacing = voxel_size_;
   sc.planner.camera = config.sim.camera;
   sc.planner.camera_pitch = config.sim.camera_pitch;
+  sc.planner.candidates.team_size = sim_.numRobots();  // view spaces follow the team
   sc.seed = config.sim.seed;
   strategy_ = TeamStrategy::create(sc);
   // When everyone always hears everyone (central server, or subgraphs without a range limit),

@@ -39,6 +39,8 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("ground_height", &c.ground_height);
   r.get("obstacle_clearance", &c.obstacle_clearance);
   r.get("extent_percentile", &c.extent_percentile);
+  r.get("min_views_per_robot", &c.min_views_per_robot);
+  r.checkRange("min_views_per_robot", c.min_views_per_robot, 0, 1000);
   if (!(c.extent_percentile > 0.5 && c.extent_percentile <= 1.0))
     r.fail("extent_percentile", "expected a fraction in (0.5, 1] (1: the paper's maximum)");
   if (!(c.step_deg > 0.0 && c.step_deg <= 360.0)) r.fail("step_deg", "expected a step in (0, 360] degrees");
@@ -242,7 +244,13 @@ std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, c
                                                   const SceneOccupancy* obstacles) {
   if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
   const ObjectFrame frame = objectFrame(predicted, config.extent_percentile);
-  const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
+  // A team larger than the rings allow: a finer azimuth step, the same rings.
+  CandidateViewConfig c = config;
+  const long wanted = static_cast<long>(c.min_views_per_robot) * std::max(1, c.team_size);
+  const long per_ring = std::max(1L, std::lround(360.0 / c.step_deg));
+  const long rings = static_cast<long>(c.rings.size());
+  if (rings > 0 && rings * per_ring < wanted) c.step_deg = 360.0 / static_cast<double>((wanted + rings - 1) / rings);
+  const auto space = Registry<ViewSpace>::create(c.type, c, "candidates.type");
   std::vector<CandidateView> all = space->generate(frame), kept;
   kept.reserve(all.size());
   const double safety2 = config.safety_distance * config.safety_distance;

@@ -56,6 +56,13 @@ struct CandidateViewConfig {
   // minima) rather than their extremes, so that stray predicted points do not throw the views
   // far out; 1: the paper's maximum.
   double extent_percentile = 1.0;
+  // View spaces that follow the team: at least min_views_per_robot x team_size views on the
+  // rings (the azimuth step is refined when the rings hold fewer), so that a large team still
+  // has views to spread over. team_size is no YAML key: the planner sets it (the roster's size
+  // in ROS, the team in the batch runner); 1 leaves the configured step alone for teams of up
+  // to 12 on the default 3 rings of 12.
+  int min_views_per_robot = 3;
+  int team_size = 1;
 
   static CandidateViewConfig fromConfig(ConfigReader& reader);
 };
