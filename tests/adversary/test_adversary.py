@@ -5,10 +5,12 @@ team_adversary, which sends into both robots' inboxes forged beacons, claims and
 overhears, a flood of 10,000 well-formed observations per second into robot 0 for 10 s, and,
 signed with the team's real key, beacons of roster member 2, a robot that is there and never
 captures or claims. The mission must complete; nothing forged may be fused (the fused clouds
-stay on the object, far from the forged points, and hold only the robots' real captures);
+stay on the object, far from the forged points, and hold only the robots' real captures; the
+reconstruction's CD-l2 against the ground truth stays small);
 robot 2 may cost each robot one wait for observations and one for a decision, after which it
 is treated as absent; the manager's memory stays bounded under the flood; and the inbox
 counters say what was dropped and why, never more than was sent. Starts its own master."""
+import csv
 import os
 import subprocess
 import sys
@@ -165,6 +167,21 @@ class Adversary(unittest.TestCase):
                                  "robot %d fused %d observations of robot %d, which took %d" % (
                                      i, f.observations_per_robot[mate], mate, fused[mate].own_observations))
                 self.assertLess(f.latest_sequence_per_robot[mate], 1000000, "a forged sequence number was fused")
+            # Against the ground truth (the mission monitor's metrics of the team's reconstruction):
+            # 500 forged points 90 m off the object would raise CD-l2 by hundreds of m^2.
+            try:
+                p.wait(90)  # the mission monitor is required: roslaunch ends once it wrote the report
+            except subprocess.TimeoutExpired:
+                pass
+            self.assertTrue(os.path.exists(os.path.join(results, "summary.md")), "no report:\n" + text[-2000:])
+            with open(os.path.join(results, "metrics.csv")) as f:
+                rows = list(csv.DictReader(f))
+            final = [r for r in rows if r["status"] == "stopped"]
+            self.assertEqual(len(final), 2, rows[-3:])
+            for r in final:
+                self.assertLess(float(r["cd_l2"]), 1.0, "robot %s's reconstruction is far from the ground truth: %s" % (
+                    r["robot_id"], r))
+                self.assertLess(float(r["cd_l2_accuracy"]), 1.0, r)
             # The counters: what was dropped and why, never more than was sent.
             f0, f1 = fused[0].inbox, fused[1].inbox
             self.assertGreater(f0.dropped_forged, 0, f0)
