@@ -98,7 +98,7 @@ def main():
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per run (default 900)")
     ap.add_argument("--logs", default=os.path.join(REPO, ".ros_home", "stress"), help="one log per run")
     ap.add_argument("--list", action="store_true", help="print the scenario names and exit")
-    a = ap.parse_args()
+    a = ap.parse_intermixed_args()  # "N --load scenario" as the README writes it
     known = scenarios()
     if a.list:
         print("\n".join(known))
