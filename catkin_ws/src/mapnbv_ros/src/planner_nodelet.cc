@@ -300,24 +300,18 @@ class PlannerNodelet : public nodelet::Nodelet {
       // capture of round t (its expected-th) is fused; a member that has stopped has taken all
       // it will. A member still flying is waited for up to neighbour_observation_timeout.
       std::vector<int> members = subgraph();
-      const bool all_in = waitFor(l, neighbour_observation_timeout_, [&] {
-        for (int k : members) {
-          if (k == robot_id_ || !inRange(k)) continue;
-          const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
-          const std::int64_t need = b.active ? expected : std::min<std::int64_t>(expected, b.captures);
-          if (capturesUpToLatest(k) < need) return false;
-        }
-        return true;
-      });
+      auto missing = [&](int k) {  // a member in range whose round-t capture is not fused yet
+        if (k == robot_id_ || !inRange(k)) return false;
+        const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
+        return capturesUpToLatest(k) < (b.active ? expected : std::min<std::int64_t>(expected, b.captures));
+      };
+      const bool all_in = waitFor(l, neighbour_observation_timeout_,
+                                  [&] { return std::none_of(members.begin(), members.end(), missing); });
       if (!all_in) {
         ++timeouts_.neighbour_observations;
         std::string late;
-        for (int k : members) {
-          if (k == robot_id_ || !inRange(k)) continue;
-          const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
-          if (capturesUpToLatest(k) < (b.active ? expected : std::min<std::int64_t>(expected, b.captures)))
-            late += (late.empty() ? "" : ", ") + std::to_string(k);
-        }
+        for (int k : members)
+          if (missing(k)) late += (late.empty() ? "" : ", ") + std::to_string(k);
         NODELET_WARN("planner %d: round %u observations of robot(s) %s did not arrive within %.1f s", robot_id_, round_,
                      late.c_str(), neighbour_observation_timeout_);
       }
