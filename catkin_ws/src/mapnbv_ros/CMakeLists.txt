@@ -5,14 +5,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros sensor_msgs geometry_msgs
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib message_filters tf2_ros tf2_msgs sensor_msgs geometry_msgs
   nav_msgs std_msgs rosgraph_msgs visualization_msgs mapnbv_msgs mapnbv_core)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mapnbv_ros
-  CATKIN_DEPENDS roscpp nodelet message_filters tf2_ros sensor_msgs geometry_msgs nav_msgs visualization_msgs mapnbv_msgs
+  CATKIN_DEPENDS roscpp nodelet message_filters tf2_ros tf2_msgs sensor_msgs geometry_msgs nav_msgs visualization_msgs mapnbv_msgs
     mapnbv_core
 )
 
@@ -20,7 +20,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Thin ROS layer: parameter mapping, message conversions, the simulator front end, rviz markers.
 add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc
-  src/robot_state_store.cc)
+  src/robot_state_store.cc src/tf_listener.cc)
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 
@@ -55,6 +55,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_fuzz_nodelets test/fuzz_nodelets.test test/test_fuzz_nodelets.cc)
   target_link_libraries(test_fuzz_nodelets mapnbv_ros ${catkin_LIBRARIES})
   add_dependencies(test_fuzz_nodelets mapnbv_ros_nodelets)
+  # A burst of transforms far beyond tf2_ros's queue of 100 is kept whole.
+  add_rostest_gtest(test_tf_listener test/tf_listener.test test/test_tf_listener.cc)
+  target_link_libraries(test_tf_listener mapnbv_ros ${catkin_LIBRARIES})
   catkin_add_gtest(test_team_auth_ros test/test_team_auth_ros.cc)
   target_link_libraries(test_team_auth_ros mapnbv_ros ${catkin_LIBRARIES} gtest_main)
   add_dependencies(test_team_auth_ros ${catkin_EXPORTED_TARGETS})

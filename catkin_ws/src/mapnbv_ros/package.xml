@@ -11,6 +11,7 @@
   <depend>pluginlib</depend>
   <depend>message_filters</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

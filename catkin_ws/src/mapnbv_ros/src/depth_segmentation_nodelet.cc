@@ -12,7 +12,6 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <boost/bind/bind.hpp>
 #include <deque>
@@ -23,6 +22,7 @@
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/tf_listener.h"
 
 namespace mapnbv_ros {
 
@@ -73,7 +73,7 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
       }
     }
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    tf_listener_ = std::make_unique<TfListener>(*tf_buffer_, nh);  // keeps up with the simulator's steps
     observation_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation", 10, true);
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("segmented_cloud", 2);
     depth_sub_.subscribe(nh, "camera/depth/image_raw", 5);
@@ -173,7 +173,7 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
   std::string state_dir_;
   std::unique_ptr<RobotStateStore> store_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListener> tf_listener_;
   ros::Publisher observation_pub_, cloud_pub_;
   message_filters::Subscriber<Image> depth_sub_, label_sub_;
   message_filters::Subscriber<Info> info_sub_;

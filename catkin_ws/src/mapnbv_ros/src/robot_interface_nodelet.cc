@@ -26,7 +26,6 @@
 #include <std_msgs/Float64.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <cmath>
 #include <memory>
@@ -35,6 +34,7 @@
 #include "mapnbv/common/transforms.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/ros_params.h"
+#include "mapnbv_ros/tf_listener.h"
 
 namespace mapnbv_ros {
 
@@ -116,7 +116,7 @@ class RobotInterfaceNodelet : public nodelet::Nodelet {
       }));
     } else {
       tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-      tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+      tf_listener_ = std::make_unique<TfListener>(*tf_buffer_, nh);  // keeps up with the simulator's steps
       tf_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / tf_rate_), [this](const ros::WallTimerEvent&) {
         geometry_msgs::TransformStamped t;
         try {
@@ -271,7 +271,7 @@ class RobotInterfaceNodelet : public nodelet::Nodelet {
   ros::Publisher state_pub_, path_pub_, goal_pub_, gimbal_pub_, depth_pub_, info_pub_, mask_pub_;
   std::vector<ros::Subscriber> subs_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListener> tf_listener_;
   ros::WallTimer tf_timer_;
   std::mutex mutex_;
   // Guarded by mutex_:
