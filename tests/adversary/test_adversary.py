@@ -89,12 +89,9 @@ class Adversary(unittest.TestCase):
             planner = {0: [], 1: []}
             fusion, clouds, stats = {}, {}, {}
 
-            received = {0: [], 1: []}  # wall time each planner status came
-
             def on_planner(m):
                 with lock:
                     planner[m.robot_id].append(m)
-                    received[m.robot_id].append(time.time())
 
             def on_fusion(m):
                 with lock:
@@ -208,19 +205,11 @@ class Adversary(unittest.TestCase):
             self.assertGreater(last[0].inbox.dropped_replayed + last[1].inbox.dropped_replayed, 0)
             # Robot 2 beacons and never decides: one wait for its captures and one for its
             # decision at most, then it is absent (and no one stalls on it every round). The
-            # flood can also push robot 1's real observations out of robot 0's ROS inbox queue
-            # before they are verified (digests repair them): robot 0 may wait once more for each
-            # round it decided while the flood lasted.
-            started = [t for t, _, fl in rss if fl > 0]
-            ended = [t for t, _, fl in rss if fl >= FLOOD_RATE * FLOOD_SECONDS]
-            flood_from = (started[0] if started else 0.0) - 2.0  # stats come every second
-            flood_to = (ended[0] if ended else time.time()) + 2.0
-            with lock:
-                during = sum(1 for t in received[0] if flood_from <= t <= flood_to)
+            # flood costs no wait: robot 0 verifies its inbox on a thread of its own, so the
+            # flood cannot push robot 1's real observations out of its ROS queue.
             for i in (0, 1):
                 s = last[i]
-                allowed = 1 + (during if i == 0 else 0)
-                self.assertLessEqual(s.timeouts_neighbour_observations, allowed, (summary[i], during))
+                self.assertLessEqual(s.timeouts_neighbour_observations, 1, summary[i])
                 self.assertLessEqual(s.timeouts_claims + s.timeouts_barrier, 1, summary[i])
                 self.assertIn(2, list(s.absent), "robot %d does not treat robot 2 as absent: %s" % (i, summary[i]))
                 self.assertEqual(list(s.claims_missed), [], summary[i])

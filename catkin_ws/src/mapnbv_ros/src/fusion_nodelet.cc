@@ -17,6 +17,10 @@
 // (~security, config/security.yaml; team_auth_ros.h): unsigned, forged, replayed, non-roster and
 // over-limit ones are dropped and counted in fusion_status.inbox. Each peer's first
 // ~security/max_observations_per_peer observations are fused, later ones dropped.
+// Neighbours' observations are verified on a thread of their own (the inbox thread) and fused
+// on another (the fusion thread): a flood of forged messages is then dropped as fast as it comes,
+// and cannot push a genuine observation out of the subscriber queue while the manager's worker
+// threads are busy segmenting, fusing and predicting.
 #include <mapnbv_msgs/FusionStatus.h>
 #include <mapnbv_msgs/Observation.h>
 #include <mapnbv_msgs/ObservationDigest.h>
@@ -24,9 +28,15 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <ros/callback_queue.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "mapnbv/mapping/observation_fusion.h"
 #include "mapnbv_ros/conversions.h"
@@ -38,6 +48,16 @@
 namespace mapnbv_ros {
 
 class FusionNodelet : public nodelet::Nodelet {
+ public:
+  ~FusionNodelet() override {
+    running_ = false;
+    neighbour_sub_.shutdown();
+    accepted_cv_.notify_all();
+    if (inbox_thread_.joinable()) inbox_thread_.join();
+    if (fusion_thread_.joinable()) fusion_thread_.join();
+  }
+
+ private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -99,8 +119,14 @@ class FusionNodelet : public nodelet::Nodelet {
     share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10, true);
     own_sub_ = nh.subscribe<mapnbv_msgs::Observation>("observation", 10,
                                                       [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, true); });
-    neighbour_sub_ = nh.subscribe<mapnbv_msgs::Observation>("neighbour_observations", 50,
-                                                            [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, false); });
+    inbox_nh_ = nh;
+    inbox_nh_.setCallbackQueue(&inbox_queue_);
+    neighbour_sub_ = inbox_nh_.subscribe<mapnbv_msgs::Observation>(
+        "neighbour_observations", 50, [this](const mapnbv_msgs::Observation::ConstPtr& m) { onNeighbourObservation(m); });
+    inbox_thread_ = std::thread([this] {
+      while (running_ && inbox_nh_.ok()) inbox_queue_.callAvailable(ros::WallDuration(0.05));
+    });
+    fusion_thread_ = std::thread([this] { fuseAccepted(); });
     if (digest_period_ > 0.0) {
       digest_pub_ = nh.advertise<mapnbv_msgs::ObservationDigest>("digest_out", 10);
       digest_sub_ = nh.subscribe<mapnbv_msgs::ObservationDigest>("neighbour_digests", 50,
@@ -112,10 +138,36 @@ class FusionNodelet : public nodelet::Nodelet {
                  config.effectiveVoxelSize(), config.effectiveOctomapResolution(), config.object_size);
   }
 
+  // Inbox thread: verify, and hand what passes to the fusion thread. Only accepted messages
+  // wait there, and the inbox's rate limits bound how many a peer can send.
+  void onNeighbourObservation(const mapnbv_msgs::Observation::ConstPtr& msg) {
+    if (static_cast<int>(msg->robot_id) == robot_id_) return;  // our own, echoed back
+    if (!inbox_->accept(*msg, msg->robot_id, "observations")) return;
+    {
+      std::lock_guard<std::mutex> lock(accepted_mutex_);
+      accepted_.push_back(msg);
+    }
+    accepted_cv_.notify_one();
+  }
+
+  // Fusion thread: fuse the accepted neighbour observations in the order they passed the inbox.
+  void fuseAccepted() {
+    while (running_) {
+      mapnbv_msgs::Observation::ConstPtr msg;
+      {
+        std::unique_lock<std::mutex> lock(accepted_mutex_);
+        accepted_cv_.wait_for(lock, std::chrono::milliseconds(100), [this] { return !accepted_.empty() || !running_; });
+        if (accepted_.empty()) continue;
+        msg = accepted_.front();
+        accepted_.pop_front();
+      }
+      onObservation(msg, false);
+    }
+  }
+
+  // A verified neighbour observation (own false) or the own robot's (own true).
   void onObservation(const mapnbv_msgs::Observation::ConstPtr& msg, bool own) {
-    if (!own && static_cast<int>(msg->robot_id) == robot_id_) return;  // our own, echoed back
     if (!own) {
-      if (!inbox_->accept(*msg, msg->robot_id, "observations")) return;
       std::lock_guard<std::mutex> lock(mutex_);
       if (fusion_->integrated().count({static_cast<int>(msg->robot_id), msg->sequence})) return;  // a copy
       if (!inbox_->admitObservation(msg->robot_id)) return;
@@ -330,6 +382,14 @@ class FusionNodelet : public nodelet::Nodelet {
   ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_, occupied_pub_;
   ros::Subscriber own_sub_, neighbour_sub_;
   std::mutex mutex_;
+  // The inbox thread's queue (neighbour observations) and the accepted ones awaiting fusion.
+  ros::NodeHandle inbox_nh_;
+  ros::CallbackQueue inbox_queue_;
+  std::thread inbox_thread_, fusion_thread_;
+  std::atomic<bool> running_{true};
+  std::mutex accepted_mutex_;
+  std::condition_variable accepted_cv_;
+  std::deque<mapnbv_msgs::Observation::ConstPtr> accepted_;
   std::uint64_t updates_ = 0;
   ros::Time last_stamp_;
   std::uint32_t rejected_ = 0;
