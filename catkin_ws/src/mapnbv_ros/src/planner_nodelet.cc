@@ -123,13 +123,10 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.checkPositive("prediction_timeout", prediction_timeout_);
       p.checkPositive("beacon_period", beacon_period_);
       p.checkPositive("recapture_timeout", recapture_timeout_);
-      planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
       const mapnbv::TeamAuthConfig security = mapnbv::TeamAuthConfig::fromConfig(sec);
       // View spaces follow the team: its size is the roster's (candidate_views.h).
-      if (!security.roster.empty()) {
-        config_.candidates.team_size = static_cast<int>(security.roster.size());
-        planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
-      }
+      if (!security.roster.empty()) config_.candidates.team_size = static_cast<int>(security.roster.size());
+      planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
       inbox_ = std::make_unique<TeamInbox>("planner " + std::to_string(robot_id_), robot_id_, security);
       if (!state_dir_.empty()) {
         store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
