@@ -45,6 +45,11 @@ class MissionCheck(unittest.TestCase):
                                 "robot %d did not stop: %s" % (i, summary[i]))
                 chosen = [s for s in statuses[i] if s.status == "chosen"]
                 self.assertTrue(chosen, "robot %d never chose a view: %s" % (i, summary[i]))
+                for s in chosen:  # a decision's time is its preparation plus its selection
+                    self.assertGreater(s.prepare_ms, 0.0, s)
+                    self.assertGreaterEqual(s.select_ms, 0.0, s)
+                    self.assertAlmostEqual(s.prepare_ms + s.select_ms, s.planning_ms, delta=1e-6 * s.planning_ms + 1e-9)
+                    self.assertGreaterEqual(s.claim_wait_ms, 0.0, s)
                 if coordinated:  # robots that meet mid-mission may be at different rounds
                     for s in statuses[i]:
                         self.assertFalse(s.claims_missed, "robot %d missed claims: %s" % (i, summary[i]))

@@ -14,6 +14,9 @@ int32 view_index                # chosen candidate view (-1: none)
 geometry_msgs/Point view     # its position, world frame
 float64 path_length          # metres to the chosen view
 float64 planning_ms          # wall milliseconds of the decision
+float64 prepare_ms           # of planning_ms: candidate views and what each would see (before the claims)
+float64 select_ms            # of planning_ms: the claims removed, paths planned, a view selected
+float64 claim_wait_ms        # wall milliseconds spent waiting for the lower IDs' claims (after preparing)
 uint32 candidates
 uint32 paths_planned
 string fallback              # non-empty: decided on the fallback prediction, and why (nbv_planner.h)

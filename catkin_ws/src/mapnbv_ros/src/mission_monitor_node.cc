@@ -83,7 +83,7 @@ class MissionMonitor {
     csv_ << "robot_id,round,status,sim_time,wall_time,robot_points_seen,team_points_seen,cd_l2,cd_mean,"
             "cd_l2_normalized,coverage,distance_flown,team_distance_flown,planning_ms,path_length,gain,max_gain,"
             "subgraph_size,claims_missed,novelty,relay_bytes_sent,view_index,view_x,view_y,view_z,timeouts,fallback,"
-            "coverage_strict,fscore_strict,cd_l2_accuracy\n";
+            "coverage_strict,fscore_strict,cd_l2_accuracy,prepare_ms,select_ms,claim_wait_ms\n";
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
@@ -205,7 +205,7 @@ class MissionMonitor {
          << s.claims_missed.size() << "," << s.novelty << "," << relayBytesSent() << "," << s.view_index << ","
          << s.view.x << "," << s.view.y << "," << s.view.z << "," << timeouts(s) << ","
          << (s.fallback.empty() ? "" : "yes") << "," << last_.coverage_strict << "," << last_.fscore_strict << ","
-         << last_.cd_l2_accuracy << "\n";
+         << last_.cd_l2_accuracy << "," << s.prepare_ms << "," << s.select_ms << "," << s.claim_wait_ms << "\n";
     csv_.flush();
     rows_.push_back({i, static_cast<int>(s.round), s.status, last_, team_distance, s.planning_ms});
     std::printf("[mission] robot %d round %u %-22s team points %6zu  coverage %.3f  CD-l2 %.5f m^2  flown %.1f m  (%.0f ms)\n", i,

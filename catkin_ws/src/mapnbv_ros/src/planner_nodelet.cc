@@ -379,11 +379,13 @@ class PlannerNodelet : public nodelet::Nodelet {
         auto it = claims_.find(k);
         return it != claims_.end() && static_cast<int>(it->second->round) >= round ? it->second : nullptr;
       };
+      const auto wait_start = std::chrono::steady_clock::now();
       waitFor(l, claim_timeout_, [&] {
         for (int k : lower)
           if (inRange(k) && !newestClaim(k)) return false;
         return true;
       });
+      claim_wait_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start).count();
       // Gone silent while we waited, and no claim: out of the subgraph, not a missed claim.
       lower.erase(std::remove_if(lower.begin(), lower.end(),
                                  [&](int k) { return !inRange(k) && !newestClaim(k); }),
@@ -565,6 +567,9 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (d) {
       s.max_gain = static_cast<std::uint32_t>(d->max_gain);
       s.planning_ms = d->planning_ms;
+      s.prepare_ms = d->prepare_ms;
+      s.select_ms = d->select_ms;
+      s.claim_wait_ms = claim_wait_ms_;
       s.candidates = static_cast<std::uint32_t>(d->candidates.size());
       s.paths_planned = d->paths_planned;
       s.fallback = d->fallback;
@@ -638,6 +643,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::size_t points_before_ = 0;  // |S_{t-1}| for the novelty of the next round
   mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
+  double claim_wait_ms_ = 0.0;  // this round's wait for the lower IDs' claims
   struct {  // wall-clock waits that ran out (planner_status reports them)
     std::uint32_t observation = 0, neighbour_observations = 0, prediction = 0, claims = 0, barrier = 0, path = 0,
                   recapture = 0;
