@@ -54,19 +54,26 @@ def timeout_table(out_dir):
     table = "\n".join(lines[at[0]:at[0] + 8]) if at else "(no timeout table)"
     try:
         with open(os.path.join(out_dir, "launch.log"), errors="replace") as f:
-            warnings = [l.rstrip() for l in f if "WARN" in l or "ERROR" in l]
+            lines = f.read().splitlines()
     except OSError:
-        warnings = ["(no launch.log)"]
-    return "%s\n%s: %d warnings and errors%s\n%s" % (table, out_dir, len(warnings), ", the first 20:" if warnings else "",
-                                                  "\n".join(warnings[:20]))
+        lines = ["(no launch.log)"]
+    warnings = [l.rstrip() for l in lines if "WARN" in l or "ERROR" in l]
+    # Each planner's account of its rounds (subgraph, candidates, gains), shortened.
+    rounds = [l.rstrip()[:240] for l in lines if re.search(r"planner \d+ round \d+:", l)]
+    return "%s\n%s: %d warnings and errors%s\n%s\nrounds:\n%s" % (
+        table, out_dir, len(warnings), ", the first 20:" if warnings else "", "\n".join(warnings[:20]),
+        "\n".join(rounds[:16]))
 
 
 def run_mission(out_dir, seed, config_dir):
     rows = run_ros_mission(out_dir, SCENE, seed, extra_args=["config_dir:=" + config_dir])
-    # What the planners decided, per robot and round (arrival order of rows may differ), and how
-    # many wall-clock waits ran out in all.
+    # What the planners decided, per robot and round (arrival order of rows may differ), on what
+    # (the points of the robot's fused cloud and its subgraph's size: a difference there names
+    # the fused state, not the decision, as where two runs parted), and how many wall-clock
+    # waits ran out in all.
     decisions = sorted((int(r["robot_id"]), int(r["round"]), r["status"], int(r["gain"]),
-                        round(float(r["path_length"]), 3)) for r in rows)
+                        round(float(r["path_length"]), 3), int(r["robot_points_seen"]), int(r["subgraph_size"]))
+                       for r in rows)
     last = {}
     for r in rows:
         last[r["robot_id"]] = int(r["timeouts"] or 0)
