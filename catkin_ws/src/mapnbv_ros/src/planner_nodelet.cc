@@ -379,12 +379,9 @@ class PlannerNodelet : public nodelet::Nodelet {
         auto it = claims_.find(k);
         return it != claims_.end() && static_cast<int>(it->second->round) >= round ? it->second : nullptr;
       };
+      auto undecided = [&](int k) { return inRange(k) && !newestClaim(k); };  // in range, no claim for this round yet
       const auto wait_start = std::chrono::steady_clock::now();
-      waitFor(l, claim_timeout_, [&] {
-        for (int k : lower)
-          if (inRange(k) && !newestClaim(k)) return false;
-        return true;
-      });
+      waitFor(l, claim_timeout_, [&] { return std::none_of(lower.begin(), lower.end(), undecided); });
       claim_wait_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start).count();
       // Gone silent while we waited, and no claim: out of the subgraph, not a missed claim.
       lower.erase(std::remove_if(lower.begin(), lower.end(),
@@ -440,15 +437,12 @@ class PlannerNodelet : public nodelet::Nodelet {
       std::vector<int> higher;
       for (int k : members)
         if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
-      if (!waitFor(l, claim_timeout_, [&] {
-            for (int k : higher)
-              if (inRange(k) && !newestClaim(k)) return false;
-            return true;
-          }) && running_ && ros::ok()) {
+      if (!waitFor(l, claim_timeout_, [&] { return std::none_of(higher.begin(), higher.end(), undecided); }) &&
+          running_ && ros::ok()) {
         ++timeouts_.barrier;
         std::string late;
         for (int k : higher)
-          if (inRange(k) && !newestClaim(k)) {
+          if (undecided(k)) {
             absent_.insert(k);
             late += (late.empty() ? "" : ", ") + std::to_string(k);
           }
