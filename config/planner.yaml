@@ -20,7 +20,7 @@ planner:
                           # far_side (the observation's reflection behind itself) | principal_symmetry | mirror | none
   fallback_min_gain: 0.01 # x observed voxels: a best gain below this counts as none
   candidates:
-    type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap (candidate_views.h)
+    type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff (candidate_views.h)
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
     extent_percentile: 0.98   # centre, d_max and z range from this quantile of the prediction (1: the paper's max)
@@ -37,6 +37,7 @@ planner:
     ground_height: 0.0
     max_iterations: 4000
     max_time: 0.5         # CPU s of the planning thread per query (a cap; load elsewhere does not count)
+    max_total_time: 0.0   # CPU s for all searches of one decision, then the rest count unreachable (0: no cap)
     check_resolution: 0.25
     simplify_iterations: 50
   camera:                 # the robots' depth camera (as in the simulator YAML)

@@ -58,11 +58,14 @@ def timeout_table(out_dir):
     except OSError:
         lines = ["(no launch.log)"]
     warnings = [l.rstrip() for l in lines if "WARN" in l or "ERROR" in l]
-    # Each planner's account of its rounds (subgraph, candidates, gains), shortened.
+    # Each planner's account of its rounds (subgraph, candidates, gains), shortened, and each
+    # fusion's captures in the order it fused them (where and what: two runs that part on the
+    # fused state show which capture differs, or came late).
     rounds = [l.rstrip()[:240] for l in lines if re.search(r"planner \d+ round \d+:", l)]
-    return "%s\n%s: %d warnings and errors%s\n%s\nrounds:\n%s" % (
+    fused = [re.sub(r"^.*?(fusion \d+: fused)", r"\1", l.rstrip())[:200] for l in lines if re.search(r"fusion \d+: fused capture", l)]
+    return "%s\n%s: %d warnings and errors%s\n%s\nrounds:\n%s\nfused:\n%s" % (
         table, out_dir, len(warnings), ", the first 20:" if warnings else "", "\n".join(warnings[:20]),
-        "\n".join(rounds[:16]))
+        "\n".join(rounds[:16]), "\n".join(fused[:40]))
 
 
 def run_mission(out_dir, seed, config_dir):
@@ -81,6 +84,8 @@ def run_mission(out_dir, seed, config_dir):
 
 
 class SameSeedTwice(unittest.TestCase):
+    maxDiff = None  # a failure shows every robot's rounds, not the first difference only
+
     def test_same_seed_same_mission_also_under_load(self):
         d = tempfile.mkdtemp(prefix="mapnbv_same_seed_")
         load = []

@@ -10,6 +10,7 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/make_report.py
+  scripts/plot_scale.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Installed beside the script (the devel-space relay runs the source file, which finds
 # scripts/report/ next to it).
@@ -26,5 +27,8 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   catkin_run_tests_target(pyunit test_make_report pyunit-test_make_report.xml
     COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_make_report.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_make_report.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  catkin_run_tests_target(pyunit test_plot_scale pyunit-test_plot_scale.xml
+    COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_scale.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_plot_scale.xml"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "mapnbv/common/config_reader.h"
+#include "mapnbv/planning/candidate_views.h"
 #include "mapnbv/sim/simulator.h"
 #include "test_helpers.h"
 
@@ -62,6 +63,25 @@ TEST(Config, NegativeFovAndBadValuesAreRejected) {
   EXPECT_NE(errorOf(dir, sceneYaml("", "motion:\n  speed: 0\n")).find("motion:speed"), std::string::npos);
   EXPECT_NE(errorOf(dir, sceneYaml("", "robots:\n  initial_poses: [[1, 2, 3]]\n")).find("initial_poses[0]"),
             std::string::npos);
+  EXPECT_NE(errorOf(dir, sceneYaml("", "robots:\n  start_standoff: -5\n")).find("robots:start_standoff"),
+            std::string::npos);
+}
+
+// The stand-off view space's keys are checked like every other.
+TEST(Config, StandoffViewSpaceKeysAreChecked) {
+  auto errorOfCandidates = [](const std::string& yaml) -> std::string {
+    try {
+      ConfigReader r(YAML::Load(yaml), "planner.yaml:candidates");
+      CandidateViewConfig::fromConfig(r);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOfCandidates("type: standoff\noverlap: 0.5\nstandoff_of_range: 0.4\n"), "");
+  EXPECT_NE(errorOfCandidates("type: standoff\noverlap: 1.0\n").find("overlap"), std::string::npos);
+  EXPECT_NE(errorOfCandidates("type: standoff\nstandoff_of_range: 1.5\n").find("standoff_of_range"), std::string::npos);
+  EXPECT_NE(errorOfCandidates("type: stand_off\n").find("type"), std::string::npos);
 }
 
 TEST(Config, MissingTargetAndBrokenYaml) {

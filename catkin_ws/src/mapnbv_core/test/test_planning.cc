@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -370,4 +372,121 @@ TEST(NbvSelection, PreparedBeforeTheClaimsDecidesAsWithThem) {
   }
   // The claims did change the decisions (else this test shows nothing).
   EXPECT_NE(chosen.front(), chosen.back());
+}
+
+// Around a large object a view space's stand-off lies beyond bounds_margin: the volume grows to
+// hold the start and the views it is given, and only where they are outside it.
+TEST(PathPlanner, TheVolumeHoldsTheViewsItMustReach) {
+  SceneOccupancy occ(0.5);
+  occ.insertScan(Eigen::Vector3d(-60, 0, 5), PointCloud{{-59.f, 0.f, 5.f}}, PointCloud{{60.f, 0.f, 5.f}});
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.5;
+  cfg.unknown_margin = 0.0;
+  cfg.bounds_margin = 10.0;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(5, 5, 10));
+  const Eigen::Vector3d start(-14, 0, 5), far_view(-50, 0, 5);
+  const PathPlanner narrow(occ, box, cfg);
+  EXPECT_FALSE(narrow.plan(start, far_view).has_value());  // outside box + margin
+  Eigen::AlignedBox3d views;
+  views.extend(start);
+  views.extend(far_view);
+  const PathPlanner wide(occ, box, cfg, views);
+  EXPECT_TRUE(wide.bounds().contains(far_view));
+  const auto path = wide.plan(start, far_view);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_NEAR(path->length, 36.0, 1e-6);  // the swept line is free: straight
+  // Views inside box + margin leave the volume as it was (the paper's setup is unchanged).
+  Eigen::AlignedBox3d near_views;
+  near_views.extend(Eigen::Vector3d(-12, 3, 5));
+  near_views.extend(Eigen::Vector3d(8, -2, 7));
+  const PathPlanner same(occ, box, cfg, near_views);
+  EXPECT_TRUE(same.bounds().isApprox(narrow.bounds()));
+}
+
+// With path distances the prepared decision also holds the paths its claim-free selection
+// plans; the selection after the claims looks them up and plans only the others. The decisions
+// (views, paths, lengths, what was planned) are those of planning everything after the claims.
+TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 2});
+  NbvPlannerConfig cfg = smallPlannerConfig();
+  cfg.distance = "path";
+  cfg.path.robot_radius = 0.2;
+  cfg.path.unknown_margin = 0.0;
+  cfg.path.bounds_margin = 3.0;
+  cfg.path.check_resolution = 0.1;
+  NbvPlanner planner(cfg);
+  // The sphere seen from all around: its surface is occupied, the air around it free.
+  SceneOccupancy occ(0.2);
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * M_PI * k / 16;
+    for (double z : {0.8, 2.0, 3.2}) occ.insertScan(Eigen::Vector3d(4 * std::cos(a), 4 * std::sin(a), z), predicted);
+  }
+  const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
+  const Transform here = views[0].pose();
+  PointCloud observed;
+  for (const auto& p : predicted)
+    if (p.x() > 0.6f) observed.push_back(p);
+  const PreparedDecision prepared = planner.prepare(here, observed, predicted, &occ);
+  ASSERT_EQ(prepared.paths.size(), views.size());
+  const auto known = std::count_if(prepared.paths.begin(), prepared.paths.end(), [](const PathQuery& q) { return q.known; });
+  EXPECT_GT(known, 0);
+  // A team of five in ID order: each claims what it chose, the next decides with the claims.
+  std::vector<Claim> claims;
+  std::set<int> chosen;
+  bool detour = false;
+  for (int robot = 0; robot < 5; ++robot) {
+    const NbvDecision a = planner.decide(prepared, claims);
+    const NbvDecision b = planner.decide(here, observed, predicted, &occ, claims);
+    ASSERT_EQ(a.status, b.status);
+    ASSERT_EQ(a.index, b.index);
+    EXPECT_EQ(a.paths_planned, b.paths_planned);
+    ASSERT_EQ(a.status, NbvDecision::Status::kChosen);
+    EXPECT_EQ(a.chosen().path.waypoints, b.chosen().path.waypoints);
+    EXPECT_DOUBLE_EQ(a.chosen().distance, b.chosen().distance);
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      EXPECT_EQ(a.candidates[k].planned, b.candidates[k].planned) << k;
+      EXPECT_EQ(a.candidates[k].feasible, b.candidates[k].feasible) << k;
+      // Robot 0 has no claims to wait for: every query it makes was prepared.
+      if (robot == 0 && a.candidates[k].planned) EXPECT_TRUE(prepared.paths[k].known) << k;
+    }
+    detour |= a.chosen().path.waypoints.size() > 2;
+    chosen.insert(a.index);
+    Claim c;
+    c.robot_id = robot;
+    c.voxels = a.chosen().new_voxels;
+    claims.push_back(c);
+  }
+  EXPECT_GT(chosen.size(), 1u);  // the claims changed the decisions
+  EXPECT_TRUE(detour);           // and some path went around the sphere (RRT, not a line)
+}
+
+// max_total_time bounds what one planner spends on searches: after it, goals that need a search
+// are unreachable and counted as timeouts; straight lines are still free.
+TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
+  SceneOccupancy occ(0.2);
+  PointCloud wall;
+  for (double y = -3; y <= 3; y += 0.1)
+    for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
+  for (double y = -8; y <= 8; y += 2)
+    for (double z = 0.5; z <= 7; z += 1.5) {
+      occ.insertScan(Eigen::Vector3d(-5, y, z), wall);
+      occ.insertScan(Eigen::Vector3d(5, y, z), wall);
+    }
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.3;
+  cfg.unknown_margin = 0.0;
+  cfg.bounds_margin = 6.0;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -3, 0), Eigen::Vector3d(0.2, 3, 4));
+  const Eigen::Vector3d a(-3, 0, 2), b(3, 0, 2);
+  const PathPlanner unlimited(occ, box, cfg);
+  ASSERT_TRUE(unlimited.plan(a, b).has_value());
+  EXPECT_EQ(unlimited.timeouts(), 0);
+  cfg.max_total_time = 1e-9;  // spent by the first search
+  const PathPlanner capped(occ, box, cfg);
+  EXPECT_FALSE(capped.plan(a, b).has_value());
+  EXPECT_FALSE(capped.plan(a, Eigen::Vector3d(3, 1, 2)).has_value());
+  EXPECT_EQ(capped.timeouts(), 2);
+  const auto straight = capped.plan(a, Eigen::Vector3d(-3, 2, 2));  // no search needed
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_NEAR(straight->length, 2.0, 1e-9);
 }

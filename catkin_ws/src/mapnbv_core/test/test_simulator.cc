@@ -166,3 +166,25 @@ TEST(Simulator, GimbalPitchFromTheLastWaypointLooksDownAtTheRoof) {
     EXPECT_THROW(sim.followPath(0, {Waypoint{above, 0.0, 2.0}}), std::invalid_argument);
   }
 }
+
+// A long object: start_standoff puts the team that far outside its box whatever the azimuth
+// (start_distance_factor scales with the diagonal, beyond a camera's range around a 300 m hull).
+TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
+  const std::string dir = test::tempDir("sim_standoff");
+  writeObj(dir + "/hull.obj", test::box({-30, -3, 0}, {30, 3, 4}));
+  SimulatorConfig cfg;
+  cfg.scene.target.mesh = dir + "/hull.obj";
+  cfg.scene.target.placement.anchor = "origin";
+  cfg.scene.ground_truth.samples = 500;
+  cfg.camera.width = 32;
+  cfg.camera.height = 24;
+  cfg.num_robots = 1;
+  cfg.start_spacing = 0.0;
+  cfg.start_standoff = 8.0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    cfg.seed = seed;
+    const Eigen::Vector3d p = Simulator(cfg).robot(0).pose.translation();
+    const double dx = std::max(0.0, std::abs(p.x()) - 30.0), dy = std::max(0.0, std::abs(p.y()) - 3.0);
+    EXPECT_NEAR(std::hypot(dx, dy), 8.0, 1e-6) << seed;  // (the start spacing is 0)
+  }
+}

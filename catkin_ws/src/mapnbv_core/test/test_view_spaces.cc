@@ -173,7 +173,7 @@ TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {
   EXPECT_TRUE(std::any_of(pitched.begin(), pitched.end(), [](const CandidateView& v) { return v.pitch > 0.05; }));
   EXPECT_THROW(generateCandidateViews(surface, spaceOf("pitched-cap")), InputError);
   const auto types = viewSpaceTypes();
-  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap"})
+  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap", "standoff"})
     EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
 }
 
@@ -214,4 +214,95 @@ TEST(ViewSpaces, CandidatesGrowWithTheTeam) {
   c.team_size = 32;
   c.min_views_per_robot = 0;  // off: the configured step
   EXPECT_EQ(generateCandidateViews(object, c).size(), 36u);
+}
+
+namespace {
+// Horizontal distance of a point to an axis-aligned box's footprint.
+double footprintDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const double dx = std::max({0.0, lo.x() - p.x(), p.x() - hi.x()}), dy = std::max({0.0, lo.y() - p.y(), p.y() - hi.y()});
+  return std::hypot(dx, dy);
+}
+}  // namespace
+
+// A 250 m tower and an 80 m camera: the paper's rings stand 1.2-1.5 d_max (150-190 m) out and
+// see nothing of it; the stand-off tiling keeps every view within range, stacks rings up its
+// height and sees nearly all of its faces.
+TEST(ViewSpaces, StandoffViewsSeeATallTowerFromWithinRange) {
+  const Eigen::Vector3d lo(-12, -12, 0), hi(12, 12, 250);
+  const TriangleMesh tower = test::box(lo.cast<float>(), hi.cast<float>());
+  RayCaster rc;
+  rc.addMesh(tower, Label::kTarget);
+  rc.commit();
+  PointCloud faces;  // just outside the faces, so that a face does not hide its own samples
+  for (const auto& p : sampleSurface(tower, 20000, 11)) {
+    Eigen::Vector3f q = p;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(p[i] - lo[i]) < 1e-3) q[i] -= 0.05f;
+      if (std::abs(p[i] - hi[i]) < 1e-3) q[i] += 0.05f;
+    }
+    if (q.z() > 0.0f) faces.push_back(q);  // the bottom face lies on the ground
+  }
+  const PointCloud surface = sampleSurface(tower, 8000, 12);
+  const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, M_PI / 2, 0.2, 80.0);
+  NbvPlannerConfig pc;
+  pc.camera.max_range = 80.0;
+  const NbvPlanner planner(pc);
+  CandidateViewConfig paper = spaceOf("paper"), standoff = spaceOf("standoff");
+  paper.forCamera(pc.camera);
+  standoff.forCamera(pc.camera);
+  const auto paper_views = generateCandidateViews(surface, paper);
+  const auto views = generateCandidateViews(surface, standoff);
+  EXPECT_LT(fractionSeen(rc, cam, planner, paper_views, faces), 0.05);
+  EXPECT_GT(fractionSeen(rc, cam, planner, views, faces), 0.95);
+  // d_max is ~125 m: the stand-off is capped at half the range, 40 m.
+  std::vector<double> heights;
+  for (const auto& v : views) {
+    if (v.pitch > 1.5) {  // straight down, 40 m above the top
+      EXPECT_NEAR(v.position.z(), 250.0 + 40.0, 1.0);
+      continue;
+    }
+    // (A square's principal axes may lie along its diagonals: the ellipse is then a little wider.)
+    EXPECT_LE(footprintDistance(v.position, lo, hi), 1.15 * 40.0);
+    EXPECT_GE(footprintDistance(v.position, lo, hi), 0.5 * 40.0);
+    heights.push_back(std::round(v.position.z()));
+  }
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  // Image bands of 2 * 40 * tan(vfov / 2) * (1 - overlap) = 42 m: ceil(250 / 42) = 6 rings.
+  EXPECT_EQ(heights.size(), 6u);
+}
+
+// A 300 m ship: one ring (it is low) with as many views as its perimeter needs, and a row of
+// straight-down views along its deck; a large team gets more ring views.
+TEST(ViewSpaces, StandoffViewsTileALongLowHullAndFollowTheTeam) {
+  const Eigen::Vector3d lo(-150, -20, 0), hi(150, 20, 25);
+  const TriangleMesh hull = test::box(lo.cast<float>(), hi.cast<float>());
+  const PointCloud surface = sampleSurface(hull, 12000, 13);
+  CandidateViewConfig c = spaceOf("standoff");
+  CameraConfig camera;
+  camera.max_range = 80.0;
+  c.forCamera(camera);
+  const auto views = generateCandidateViews(surface, c);
+  int ring = 0, down = 0;
+  for (const auto& v : views) {
+    if (v.pitch > 1.5) {
+      ++down;
+      EXPECT_LE(std::abs(v.position.y()), 20.0 + 1e-6);
+    } else {
+      ++ring;
+      EXPECT_NEAR(v.pitch, 0.0, 1e-9);
+      EXPECT_LE(footprintDistance(v.position, lo, hi), 40.0 + 1.0);
+    }
+  }
+  // Perimeter of the 190 x 60 m ellipse (839 m) over 56 m per view; 300 m of deck over 42 m.
+  EXPECT_GE(ring, 15);
+  EXPECT_EQ(down, 8);
+  c.team_size = 32;
+  int ring32 = 0;
+  for (const auto& v : generateCandidateViews(surface, c)) ring32 += v.pitch > 1.5 ? 0 : 1;
+  EXPECT_GE(ring32, 3 * 32);
+  // A small object keeps its ring close: the stand-off is 0.6 d_max there, not the range.
+  const TriangleMesh car = test::box({-2, -1, 0}, {2, 1, 1.5});
+  for (const auto& v : generateCandidateViews(sampleSurface(car, 2000, 14), c))
+    if (v.pitch < 1.5) EXPECT_LT(footprintDistance(v.position, Eigen::Vector3d(-2, -1, 0), Eigen::Vector3d(2, 1, 1.5)), 2.0);
 }

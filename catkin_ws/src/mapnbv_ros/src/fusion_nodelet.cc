@@ -221,9 +221,15 @@ class FusionNodelet : public nodelet::Nodelet {
       ++rejected_;
       return false;
     }
+    const std::size_t before = fusion_->pointsSeen();
     if (!fusion_->integrate(obs)) return false;  // duplicate delivery
     if (own) own_messages_[msg->sequence] = msg;  // kept to repair neighbours that lost it
     ++updates_;
+    // One line per fused capture: the order and content of a fused state, to tell two runs apart.
+    NODELET_INFO("fusion %d: fused capture %llu of robot %d from (%.3f, %.3f, %.3f): %zu object points, +%zu seen, %zu in all",
+                 robot_id_, static_cast<unsigned long long>(obs.sequence), obs.robot_id, obs.sensor_origin.x(),
+                 obs.sensor_origin.y(), obs.sensor_origin.z(), obs.object_points.size(), fusion_->pointsSeen() - before,
+                 fusion_->pointsSeen());
     return true;
   }
 

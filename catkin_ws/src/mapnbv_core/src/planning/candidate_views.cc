@@ -33,6 +33,8 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("cap_radius_of_d_max", &c.cap_radius_of_d_max);
   r.get("cap_step_deg", &c.cap_step_deg);
   r.get("standoff_of_d_max", &c.standoff_of_d_max);
+  r.get("standoff_of_range", &c.standoff_of_range);
+  r.get("overlap", &c.overlap);
   r.get("max_pitch_deg", &c.max_pitch_deg);
   r.get("safety_distance", &c.safety_distance);
   r.get("min_height", &c.min_height);
@@ -48,11 +50,21 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.checkNonNegative("cap_height_of_d_max", c.cap_height_of_d_max);
   r.checkNonNegative("cap_radius_of_d_max", c.cap_radius_of_d_max);
   r.checkPositive("standoff_of_d_max", c.standoff_of_d_max);
+  if (!(c.standoff_of_range > 0.0 && c.standoff_of_range <= 1.0))
+    r.fail("standoff_of_range", "expected a fraction of the camera's range in (0, 1]");
+  if (!(c.overlap >= 0.0 && c.overlap < 1.0)) r.fail("overlap", "expected a fraction in [0, 1)");
   r.checkRange("max_pitch_deg", c.max_pitch_deg, 0.0, 90.0);
   r.checkNonNegative("safety_distance", c.safety_distance);
   r.checkNonNegative("obstacle_clearance", c.obstacle_clearance);
   r.checkOneOf("type", c.type, viewSpaceTypes());
   return c;
+}
+
+void CandidateViewConfig::forCamera(const CameraConfig& camera) {
+  const CameraModel model = CameraModel::fromConfig(camera);
+  camera_hfov = model.horizontalFov();
+  camera_vfov = model.verticalFov();
+  camera_max_range = model.maxRange();
 }
 
 namespace {
@@ -125,10 +137,16 @@ class ViewSpace {
 
  protected:
   int steps(double step_deg) const { return std::max(1, static_cast<int>(std::lround(360.0 / step_deg))); }
+  // Views per ring: the configured azimuth step, refined so that `num_rings` rings hold at
+  // least min_views_per_robot views per team member (a large team still has views to spread).
+  int perRing(int num_rings) const {
+    const long wanted = static_cast<long>(c_.min_views_per_robot) * std::max(1, c_.team_size);
+    return static_cast<int>(std::max<long>(steps(c_.step_deg), (wanted + num_rings - 1) / std::max(1, num_rings)));
+  }
   // The paper's circles; `pitched`: each view looks at the centre.
   std::vector<CandidateView> rings(const ObjectFrame& f, bool pitched) const {
     std::vector<CandidateView> views;
-    const int n = steps(c_.step_deg);
+    const int n = perRing(static_cast<int>(c_.rings.size()));
     for (const auto& ring : c_.rings) {
       const double radius = ring.radius_of_d_max * f.d_max;
       const double z = f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin);
@@ -162,6 +180,35 @@ class ViewSpace {
     top.yaw = std::atan2(f.axis_major.y(), f.axis_major.x());
     top.pitch = M_PI / 2;  // straight down
     views.push_back(top);
+    return views;
+  }
+  // n views around the footprint's ellipse grown by `s`, at height z, equally spaced along its
+  // perimeter, each facing the footprint's inward normal and pitched at the height `aim_z` of
+  // the point s inward.
+  std::vector<CandidateView> ellipseRing(const ObjectFrame& f, double s, int n, double z, double aim_z) const {
+    const double a = f.half_major + s, b = f.half_minor + s;
+    // Equal arc length: sample the ellipse finely and walk its perimeter.
+    const int fine = 2048;
+    std::vector<double> arc(fine + 1, 0.0);
+    auto point = [&](double t) { return Eigen::Vector2d(a * std::cos(t), b * std::sin(t)); };
+    for (int i = 1; i <= fine; ++i)
+      arc[i] = arc[i - 1] + (point(2 * M_PI * i / fine) - point(2 * M_PI * (i - 1) / fine)).norm();
+    std::vector<CandidateView> views;
+    for (int k = 0; k < n; ++k) {
+      const double target = arc[fine] * k / n;
+      const int i = static_cast<int>(std::lower_bound(arc.begin(), arc.end(), target) - arc.begin());
+      const double t = 2 * M_PI * std::min(i, fine) / fine;
+      const Eigen::Vector2d local = point(t);
+      const Eigen::Vector2d normal_in = -Eigen::Vector2d(std::cos(t) / a, std::sin(t) / b).normalized();
+      CandidateView v;
+      const Eigen::Vector2d xy = f.footprint_centre + f.axis_major * local.x() + f.axis_minor * local.y();
+      v.position = Eigen::Vector3d(xy.x(), xy.y(), z);
+      const Eigen::Vector2d dir = f.axis_major * normal_in.x() + f.axis_minor * normal_in.y();
+      v.yaw = std::atan2(dir.y(), dir.x());
+      const Eigen::Vector3d aim(xy.x() + dir.x() * s, xy.y() + dir.y() * s, aim_z);
+      v.pitch = pitchTowards(v.position, aim, c_.max_pitch_deg * M_PI / 180.0);
+      views.push_back(v);
+    }
     return views;
   }
   CandidateViewConfig c_;
@@ -198,35 +245,56 @@ class EllipseCapViewSpace : public ViewSpace {
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
     std::vector<CandidateView> views;
     const double s = c_.standoff_of_d_max * f.d_max;
-    const double a = f.half_major + s, b = f.half_minor + s;
-    // Equal arc length: sample the ellipse finely and walk its perimeter.
-    const int fine = 2048;
-    std::vector<double> arc(fine + 1, 0.0);
-    auto point = [&](double t) { return Eigen::Vector2d(a * std::cos(t), b * std::sin(t)); };
-    for (int i = 1; i <= fine; ++i)
-      arc[i] = arc[i - 1] + (point(2 * M_PI * i / fine) - point(2 * M_PI * (i - 1) / fine)).norm();
-    const int n = steps(c_.step_deg);
+    const int n = perRing(static_cast<int>(c_.rings.size()));
     for (const auto& ring : c_.rings) {
-      const double z = f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin);
-      for (int k = 0; k < n; ++k) {
-        const double target = arc[fine] * k / n;
-        const int i = static_cast<int>(std::lower_bound(arc.begin(), arc.end(), target) - arc.begin());
-        const double t = 2 * M_PI * std::min(i, fine) / fine;
-        const Eigen::Vector2d local = point(t);
-        const Eigen::Vector2d normal_in = -Eigen::Vector2d(std::cos(t) / a, std::sin(t) / b).normalized();
-        CandidateView v;
-        const Eigen::Vector2d xy = f.footprint_centre + f.axis_major * local.x() + f.axis_minor * local.y();
-        v.position = Eigen::Vector3d(xy.x(), xy.y(), z);
-        const Eigen::Vector2d dir = f.axis_major * normal_in.x() + f.axis_minor * normal_in.y();
-        v.yaw = std::atan2(dir.y(), dir.x());
-        // Look at the object's mid-height where the view faces it.
-        const Eigen::Vector3d aim(xy.x() + dir.x() * s, xy.y() + dir.y() * s, f.centre.z());
-        v.pitch = pitchTowards(v.position, aim, c_.max_pitch_deg * M_PI / 180.0);
-        views.push_back(v);
-      }
+      // Look at the object's mid-height where the view faces it.
+      const auto r = ellipseRing(f, s, n, f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin), f.centre.z());
+      views.insert(views.end(), r.begin(), r.end());
     }
     const auto top = cap(f);
     views.insert(views.end(), top.begin(), top.end());
+    return views;
+  }
+};
+
+// Tiled by the camera's footprint at a stand-off within its range: the rings' image bands
+// cover the object's height, the views along a ring its perimeter, the straight-down views its
+// top, each with `overlap` shared between neighbours. Small objects get one ring and a few top
+// views; a 250 m tower gets a stack of rings, a 300 m ship a long ring and a row of top views.
+class StandoffViewSpace : public ViewSpace {
+ public:
+  using ViewSpace::ViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
+    const double keep = 1.0 - c_.overlap;
+    // Image footprint at distance s: across (horizontal field of view) and up (vertical).
+    const double across = 2.0 * s * std::tan(0.5 * c_.camera_hfov) * keep;
+    const double up = 2.0 * s * std::tan(0.5 * c_.camera_vfov) * keep;
+    const double height = f.zmax - f.zmin;
+    const int rings = std::max(1, static_cast<int>(std::ceil(height / up)));
+    const double a = f.half_major + s, b = f.half_minor + s;
+    const double perimeter = M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));  // Ramanujan
+    const int n = std::max(perRing(rings), static_cast<int>(std::ceil(perimeter / across)));
+    std::vector<CandidateView> views;
+    for (int i = 0; i < rings; ++i) {
+      const double z = f.zmin + height * (i + 0.5) / rings;
+      const auto r = ellipseRing(f, s, n, z, z);  // level views, each covering its band
+      views.insert(views.end(), r.begin(), r.end());
+    }
+    // Straight down from s above the top, tiled over the footprint (the image's height runs
+    // along the yaw, here the footprint's major axis).
+    const int along = std::max(1, static_cast<int>(std::ceil(2.0 * f.half_major / up)));
+    const int wide = std::max(1, static_cast<int>(std::ceil(2.0 * f.half_minor / across)));
+    for (int i = 0; i < along; ++i)
+      for (int j = 0; j < wide; ++j) {
+        const Eigen::Vector2d xy = f.footprint_centre + f.axis_major * f.half_major * ((2.0 * i + 1.0) / along - 1.0) +
+                                   f.axis_minor * f.half_minor * ((2.0 * j + 1.0) / wide - 1.0);
+        CandidateView v;
+        v.position = Eigen::Vector3d(xy.x(), xy.y(), f.zmax + s);
+        v.yaw = std::atan2(f.axis_major.y(), f.axis_major.x());
+        v.pitch = M_PI / 2;
+        views.push_back(v);
+      }
     return views;
   }
 };
@@ -237,6 +305,7 @@ MAPNBV_REGISTER(ViewSpace, PaperViewSpace, "paper");
 MAPNBV_REGISTER(ViewSpace, PitchedViewSpace, "pitched");
 MAPNBV_REGISTER(ViewSpace, PitchedCapViewSpace, "pitched_cap");
 MAPNBV_REGISTER(ViewSpace, EllipseCapViewSpace, "ellipse_cap");
+MAPNBV_REGISTER(ViewSpace, StandoffViewSpace, "standoff");
 
 std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
 
@@ -244,13 +313,7 @@ std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, c
                                                   const SceneOccupancy* obstacles) {
   if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
   const ObjectFrame frame = objectFrame(predicted, config.extent_percentile);
-  // A team larger than the rings allow: a finer azimuth step, the same rings.
-  CandidateViewConfig c = config;
-  const long wanted = static_cast<long>(c.min_views_per_robot) * std::max(1, c.team_size);
-  const long per_ring = std::max(1L, std::lround(360.0 / c.step_deg));
-  const long rings = static_cast<long>(c.rings.size());
-  if (rings > 0 && rings * per_ring < wanted) c.step_deg = 360.0 / static_cast<double>((wanted + rings - 1) / rings);
-  const auto space = Registry<ViewSpace>::create(c.type, c, "candidates.type");
+  const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
   std::vector<CandidateView> all = space->generate(frame), kept;
   kept.reserve(all.size());
   const double safety2 = config.safety_distance * config.safety_distance;

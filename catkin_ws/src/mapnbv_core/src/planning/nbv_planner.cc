@@ -39,6 +39,7 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   path.rejectUnknownKeys();
   ConfigReader cam = r.child("camera");
   c.camera = CameraConfig::fromConfig(cam);
+  c.candidates.forCamera(c.camera);
   r.checkRange("lambda", c.lambda, 0.0, 1.0);
   r.checkOneOf("distance", c.distance, {"path", "euclidean"});
   r.checkPositive("voxel_size", c.voxel_size);
@@ -63,6 +64,8 @@ std::string NbvDecision::describe() const {
 
 NbvPlanner::NbvPlanner(const NbvPlannerConfig& config)
     : config_(config), camera_(CameraModel::fromConfig(config.camera)), visibility_(VisibilityEstimator::create(config.visibility)) {
+  // The view spaces tile by this camera's footprint and keep within its range.
+  config_.candidates.forCamera(config.camera);
   T_base_camera_ = Transform::Identity();
   T_base_camera_.linear() =
       Eigen::AngleAxisd(config.camera_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * opticalToBodyRotation();
@@ -180,6 +183,13 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
   p.candidates = visibleUnobserved(views, observed, predicted, occupancy);
   for (const auto& q : predicted) p.predicted_box.extend(q.cast<double>());
+  p.views_box.extend(current_pose.translation());
+  for (const auto& v : views) p.views_box.extend(v.position);
+  if (config_.distance == "path" && occupancy) {  // the paths the selection will most likely need
+    std::vector<PathQuery> paths(p.candidates.size());
+    select(p, {}, &paths);
+    p.paths = std::move(paths);
+  }
   p.prepare_ms = msSince(t0);
   return p;
 }
@@ -213,7 +223,8 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
   return d;
 }
 
-NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const {
+NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims,
+                               std::vector<PathQuery>* record) const {
   NbvDecision d;
   d.candidates = prepared.candidates;
   removeClaimed(lower_id_claims, &d.candidates);
@@ -221,12 +232,21 @@ NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vect
   const Eigen::Vector3d here = prepared.pose.translation();
   for (auto& c : d.candidates) c.straight_line = (c.view.position - here).norm();
 
-  std::unique_ptr<PathPlanner> planner;
+  std::unique_ptr<PathPlanner> planner;  // made when a query is not looked up
   const bool use_paths = config_.distance == "path";
-  if (use_paths) {
-    if (!occupancy) throw InputError("occupancy", "path distances need the scene OctoMap");
-    planner = std::make_unique<PathPlanner>(*occupancy, prepared.predicted_box, config_.path);
-  }
+  if (use_paths && !occupancy) throw InputError("occupancy", "path distances need the scene OctoMap");
+  int looked_up_timeouts = 0;
+  auto pathTo = [&](int k) -> std::optional<PlannedPath> {
+    if (!record && k < static_cast<int>(prepared.paths.size()) && prepared.paths[k].known) {
+      looked_up_timeouts += prepared.paths[k].timed_out ? 1 : 0;
+      return prepared.paths[k].path;
+    }
+    if (!planner) planner = std::make_unique<PathPlanner>(*occupancy, prepared.predicted_box, config_.path, prepared.views_box);
+    const int timeouts_before = planner->timeouts();
+    auto path = planner->plan(here, d.candidates[k].view.position);
+    if (record) (*record)[k] = {true, path, planner->timeouts() > timeouts_before};
+    return path;
+  };
 
   std::vector<char> excluded(d.candidates.size(), 0);  // found unreachable
   while (true) {
@@ -251,7 +271,7 @@ NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vect
       c.planned = true;
       if (use_paths) {
         ++d.paths_planned;
-        const auto path = planner->plan(here, c.view.position);
+        const auto path = pathTo(k);
         c.feasible = path.has_value();
         if (c.feasible) {
           c.path = *path;
@@ -275,7 +295,7 @@ NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vect
     }
     // Everything above the threshold is unreachable: threshold again over the rest.
   }
-  if (planner) d.path_timeouts = planner->timeouts();
+  d.path_timeouts = looked_up_timeouts + (planner ? planner->timeouts() : 0);
   return d;
 }
 

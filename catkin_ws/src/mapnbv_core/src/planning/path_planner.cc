@@ -28,6 +28,7 @@ PathPlannerConfig PathPlannerConfig::fromConfig(ConfigReader& r) {
   r.get("ground_height", &c.ground_height);
   r.get("max_iterations", &c.max_iterations);
   r.get("max_time", &c.max_time);
+  r.get("max_total_time", &c.max_total_time);
   r.get("check_resolution", &c.check_resolution);
   r.get("simplify_iterations", &c.simplify_iterations);
   r.checkNonNegative("robot_radius", c.robot_radius);
@@ -35,6 +36,7 @@ PathPlannerConfig PathPlannerConfig::fromConfig(ConfigReader& r) {
   r.checkPositive("bounds_margin", c.bounds_margin);
   r.checkRange("max_iterations", c.max_iterations, 1, 10000000);
   r.checkPositive("max_time", c.max_time);
+  r.checkNonNegative("max_total_time", c.max_total_time);
   r.checkPositive("check_resolution", c.check_resolution);
   r.checkRange("simplify_iterations", c.simplify_iterations, 0, 100000);
   return c;
@@ -82,7 +84,7 @@ double pathLength(const std::vector<Eigen::Vector3d>& w) {
 }
 
 PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box,
-                         const PathPlannerConfig& config)
+                         const PathPlannerConfig& config, const Eigen::AlignedBox3d& must_reach)
     : occupancy_(occupancy), config_(config) {
   unknown_box_ = predicted_box;
   unknown_box_.min().array() -= config.unknown_margin;
@@ -90,6 +92,11 @@ PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBo
   bounds_ = predicted_box;
   bounds_.min().array() -= config.bounds_margin;
   bounds_.max().array() += config.bounds_margin;
+  if (!must_reach.isEmpty()) {  // with room for the robot around the outermost of them
+    const double room = config.robot_radius + config.check_resolution;
+    bounds_.extend(must_reach.min() - Eigen::Vector3d::Constant(room));
+    bounds_.extend(must_reach.max() + Eigen::Vector3d::Constant(room));
+  }
   bounds_.min().z() = std::max(bounds_.min().z(), config.ground_height + config.min_height);
   if (bounds_.max().z() <= bounds_.min().z()) bounds_.max().z() = bounds_.min().z() + config.bounds_margin;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -170,6 +177,11 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   if (!isFree(goal)) return std::nullopt;
   if (segmentFree(start, goal)) return PlannedPath{{start, goal}, (goal - start).norm()};
   if (!isFree(start)) return std::nullopt;  // cannot leave a blocked start by planning
+  const bool capped = config_.max_total_time > 0.0;
+  if (capped && spent_ >= config_.max_total_time) {
+    ++timeouts_;
+    return std::nullopt;
+  }
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds b(3);
@@ -209,10 +221,13 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   const double t0 = threadCpuSeconds();
   ob::PlannerTerminationCondition ptc([&] {
     if (++iterations > config_.max_iterations) return true;
-    out_of_time = threadCpuSeconds() - t0 > config_.max_time;
+    const double used = threadCpuSeconds() - t0;
+    out_of_time = used > config_.max_time || (capped && spent_ + used > config_.max_total_time);
     return out_of_time;
   });
-  if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) {
+  const bool solved = rrt.solve(ptc) == ob::PlannerStatus::EXACT_SOLUTION;
+  spent_ += threadCpuSeconds() - t0;
+  if (!solved) {
     if (out_of_time) ++timeouts_;
     return std::nullopt;
   }

@@ -38,6 +38,7 @@ SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
   std::vector<std::vector<double>> poses;
   robots.get("initial_poses", &poses);
   robots.get("start_distance_factor", &c.start_distance_factor);
+  robots.get("start_standoff", &c.start_standoff);
   robots.get("start_height_factor", &c.start_height_factor);
   robots.get("start_spacing", &c.start_spacing);
   double pitch_deg = 0.0;
@@ -46,6 +47,7 @@ SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
   robots.checkRange("count", c.num_robots, 1, 1000);
   robots.checkPositive("start_distance_factor", c.start_distance_factor);
   robots.checkNonNegative("start_spacing", c.start_spacing);
+  robots.checkNonNegative("start_standoff", c.start_standoff);
   robots.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
   c.camera_pitch = pitch_deg * M_PI / 180.0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -86,10 +88,20 @@ Simulator::Simulator(const SimulatorConfig& config)
     // Paper setup: the team starts close together at a random azimuth, facing the object.
     const Eigen::AlignedBox3f& b = scene_->targetBounds();
     const Eigen::Vector3d centre = b.center().cast<double>();
-    const double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
     const double height = b.min().z() + config.start_height_factor * b.sizes().z();
     const double azimuth = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
+    double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
+    if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
+      const double hx = 0.5 * b.sizes().x(), hy = 0.5 * b.sizes().y();
+      auto off = [&](double r) {  // horizontal distance of the ray's point r to the box
+        const Eigen::Vector2d q = (r * radial).head<2>();
+        return std::hypot(std::max(0.0, std::abs(q.x()) - hx), std::max(0.0, std::abs(q.y()) - hy));
+      };
+      double lo = 0.0, hi = std::hypot(hx, hy) + config.start_standoff;  // off(hi) >= standoff
+      for (int k = 0; k < 60; ++k) (off(0.5 * (lo + hi)) < config.start_standoff ? lo : hi) = 0.5 * (lo + hi);
+      radius = hi;
+    }
     const Eigen::Vector3d tangent(-radial.y(), radial.x(), 0.0);
     for (int i = 0; i < n; ++i) {
       const double offset = (i - 0.5 * (n - 1)) * config.start_spacing;

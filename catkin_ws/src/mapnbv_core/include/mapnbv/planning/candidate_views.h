@@ -11,15 +11,23 @@
 //                axes) grown by a stand-off, views facing the footprint's inward normal and
 //                pitched to the centre, so elongated objects are seen from a similar distance
 //                along their length; plus the cap
+//   standoff     views tiled by the camera's footprint, for objects of any size: shape-following
+//                ellipses at a stand-off within the camera's range, stacked in height until their
+//                image bands cover the object's height, as many views per ring as the footprint
+//                needs, and straight-down views tiled over the top; a 250 m tower or a 300 m ship
+//                is then seen from within range, where the paper's rings (1.2-1.5 d_max out) see
+//                nothing of it
 // Views below the ground (ground_height + min_height) or closer than safety_distance to a
 // predicted point are discarded (both off in the paper's setup), and so are views inside an
 // obstacle: within obstacle_clearance of an occupied cell of the scene OctoMap, when one is given
 // (clearance 0: the view's own cell is occupied).
+#include <cmath>
 #include <vector>
 
 #include "mapnbv/common/config_reader.h"
 #include "mapnbv/common/types.h"
 #include "mapnbv/mapping/scene_occupancy.h"
+#include "mapnbv/sensing/camera_model.h"
 
 namespace mapnbv {
 
@@ -36,7 +44,7 @@ struct CandidateRing {
 };
 
 struct CandidateViewConfig {
-  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap
+  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap | standoff
   std::vector<CandidateRing> rings = {{0.0, 1.5}, {0.25, 1.2}, {-0.25, 1.2}};
   double step_deg = 30.0;
   // Cap (pitched_cap, ellipse_cap): a ring cap_height_of_d_max * d_max above the object's top
@@ -47,6 +55,11 @@ struct CandidateViewConfig {
   // Ellipse rings (ellipse_cap): footprint half-extents plus standoff_of_d_max * d_max; ring
   // heights from `rings` (their radius factors are not used).
   double standoff_of_d_max = 0.6;
+  // Stand-off tiling (standoff): the stand-off is standoff_of_d_max * d_max, at most
+  // standoff_of_range * the camera's max range; neighbouring views share `overlap` of their
+  // image footprint at that distance.
+  double standoff_of_range = 0.5;
+  double overlap = 0.3;
   double max_pitch_deg = 80.0;       // pitched views: |pitch| at most this (cap: the top view is 90)
   double safety_distance = 0.0;      // metres to the nearest predicted point; 0: no check
   double min_height = -1e9;          // metres above ground_height; default: no ground check
@@ -63,8 +76,13 @@ struct CandidateViewConfig {
   // to 12 on the default 3 rings of 12.
   int min_views_per_robot = 3;
   int team_size = 1;
+  // The camera the views are for (no YAML keys: forCamera sets them from the planner's camera).
+  double camera_hfov = M_PI / 2;
+  double camera_vfov = 2.0 * std::atan(0.75);
+  double camera_max_range = 80.0;
 
   static CandidateViewConfig fromConfig(ConfigReader& reader);
+  void forCamera(const CameraConfig& camera);
 };
 
 // Names of the registered view spaces.

@@ -24,11 +24,14 @@
 //    symmetries would mirror a one-sided patch about its own centre, and put views inside it);
 //    principal_symmetry and mirror: the predictors of those names.
 // A decision comes in two parts, so that a team's rounds scale: prepare() (candidate views and
-// the voxels each would see that the robot has not observed: the costly visibility) needs only
-// the robot's own fused state and prediction, and runs as soon as they are ready, in parallel
-// with the other robots; decide(prepared, claims) then removes what the lower IDs claimed and
-// selects, in milliseconds. Decisions are exactly those of doing both at once.
+// the voxels each would see that the robot has not observed: the costly visibility; and the
+// paths the selection would plan if no claims came) needs only the robot's own fused state and
+// prediction, and runs as soon as they are ready, in parallel with the other robots;
+// decide(prepared, claims) then removes what the lower IDs claimed and selects, looking the
+// prepared paths up and planning only those the claims make it try besides. Decisions are
+// exactly those of doing both at once.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +105,13 @@ struct NbvDecision {
   std::string describe() const;
 };
 
+// A path query's answer, kept for the selection (per candidate).
+struct PathQuery {
+  bool known = false;
+  std::optional<PlannedPath> path;  // nullopt: unreachable
+  bool timed_out = false;           // cut by path_planner.max_time
+};
+
 // What a robot computes before its lower IDs' claims arrive (NbvPlanner::prepare).
 struct PreparedDecision {
   Transform pose = Transform::Identity();
@@ -109,6 +119,12 @@ struct PreparedDecision {
   const SceneOccupancy* occupancy = nullptr;    // not owned: must outlive decide()
   std::vector<CandidateEvaluation> candidates;  // new_voxels: visible and unobserved, claims not yet removed
   Eigen::AlignedBox3d predicted_box;            // the path planner's bounds
+  Eigen::AlignedBox3d views_box;                // the start and every candidate view: in bounds too
+  // Paths to the candidates that the selection without claims plans (distance: path), planned
+  // here, before the claims: the selection in ID order then looks most of them up instead of
+  // planning them while the higher IDs wait. Each query is seeded by its start and goal, so a
+  // looked-up path is the one the selection would have planned.
+  std::vector<PathQuery> paths;
   double prepare_ms = 0.0;
 };
 
@@ -134,7 +150,10 @@ class NbvPlanner {
   Transform cameraPose(const CandidateView& v) const;
 
  private:
-  NbvDecision select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const;
+  // With `record`, every path query's answer is stored there (by candidate); without it, the
+  // answers in prepared.paths are used where known.
+  NbvDecision select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims,
+                     std::vector<PathQuery>* record = nullptr) const;
   // Visible predicted voxels of each view that `observed` does not hold (sorted keys).
   std::vector<CandidateEvaluation> visibleUnobserved(const std::vector<CandidateView>& views, const PointCloud& observed,
                                                      const PointCloud& predicted, const SceneOccupancy* occupancy) const;

@@ -21,6 +21,10 @@ struct PathPlannerConfig {
   double ground_height = 0.0;
   int max_iterations = 4000;        // RRT-Connect iterations per query (deterministic budget)
   double max_time = 0.5;            // CPU seconds of the planning thread per query (safety cap)
+  // CPU seconds for all the searches of one planner (one selection); 0: no cap. Once spent,
+  // goals that need a search count as unreachable (and as timeouts): a robot boxed in by unknown
+  // space then gives up in bounded time instead of trying every candidate for max_time.
+  double max_total_time = 0.0;
   double check_resolution = 0.25;   // metres between collision checks along edges
   int simplify_iterations = 50;
 
@@ -34,7 +38,11 @@ struct PlannedPath {
 
 class PathPlanner {
  public:
-  PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box, const PathPlannerConfig& config);
+  // The planning volume is the predicted box grown by bounds_margin, extended to hold
+  // `must_reach` (the start and the candidate views: a view space's stand-off can lie farther
+  // out than the margin around a large object).
+  PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box, const PathPlannerConfig& config,
+              const Eigen::AlignedBox3d& must_reach = Eigen::AlignedBox3d());
 
   bool isFree(const Eigen::Vector3d& p) const;
   // The robot is where it is: unknown cells around the start of the current query are free
@@ -54,6 +62,7 @@ class PathPlanner {
   Eigen::AlignedBox3d unknown_box_, bounds_;
   PathPlannerConfig config_;
   mutable int timeouts_ = 0;
+  mutable double spent_ = 0.0;  // CPU seconds of searches so far (max_total_time)
 };
 
 double pathLength(const std::vector<Eigen::Vector3d>& waypoints);

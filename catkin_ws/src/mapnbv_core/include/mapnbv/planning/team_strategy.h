@@ -96,7 +96,9 @@ struct TeamRoundResult {
 class TeamStrategy {
  public:
   using Config = TeamStrategyConfig;
-  explicit TeamStrategy(const TeamStrategyConfig& config) : config_(config) {}
+  explicit TeamStrategy(const TeamStrategyConfig& config) : config_(config) {
+    config_.planner.candidates.forCamera(config_.planner.camera);  // the views keep within its range
+  }
   virtual ~TeamStrategy() = default;
 
   virtual ObservationSharing sharing() const = 0;

@@ -31,6 +31,9 @@ struct SimulatorConfig {
   std::vector<RobotStart> initial_poses;  // explicit poses; if empty, random start below
   // Random start (paper: robots start close together at a random spot looking at the object):
   double start_distance_factor = 1.5;  // * half the target's largest horizontal extent + margin
+  // > 0: instead, on the start azimuth's ray where it is this many metres (horizontally) from
+  // the target's bounding box (a large object: the team starts within its cameras' range).
+  double start_standoff = 0.0;
   double start_height_factor = 0.5;    // * target height above its base
   double start_spacing = 1.0;          // metres between neighbouring robots
   // Camera mount: pitch of the camera below the horizon (rad), fixed for the paper's yaw-only setup.

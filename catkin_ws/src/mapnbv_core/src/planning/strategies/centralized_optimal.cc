@@ -46,7 +46,8 @@ class CentralizedOptimalStrategy : public TeamStrategy {
       problem.cost.push_back(std::move(row));
     }
 
-    strategies::Reachability reach(config_.planner, fusion.occupancy(), strategies::boundingBox(predicted));
+    strategies::Reachability reach(config_.planner, fusion.occupancy(), strategies::boundingBox(predicted),
+                                   strategies::viewsBox(views, in.robots));
     std::vector<std::optional<PlannedPath>> paths(in.robots.size());
     ViewAssignment a;
     const double inf = std::numeric_limits<double>::infinity();

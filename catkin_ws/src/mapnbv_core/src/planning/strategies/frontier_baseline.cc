@@ -47,7 +47,7 @@ class FrontierStrategy : public TeamStrategy {
       for (const auto& s : scores) p.max_gain = std::max(p.max_gain, s.unknown_seen);
       p.status = ranked.empty() ? NbvDecision::Status::kNoGain : NbvDecision::Status::kNoFeasibleCandidate;
       for (size_t k = 0; k < views.size(); ++k) p.candidates.push_back({views[k], scores[k].unknown_seen, -1});
-      strategies::Reachability reach(config_.planner, map, region);
+      strategies::Reachability reach(config_.planner, map, region, strategies::viewsBox(views, {r}));
       const int k = strategies::chooseFirstReachable(&p, ranked, reach, r.pose.translation(),
                                                      [](const CandidateView&) { return false; });  // ranked: d_min applied
       if (k >= 0) {

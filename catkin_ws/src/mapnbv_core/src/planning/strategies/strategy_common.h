@@ -13,12 +13,15 @@ inline double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 Eigen::AlignedBox3d boundingBox(const PointCloud& cloud);
+// The box of the views and the robots' positions: the path planner's bounds must hold them.
+Eigen::AlignedBox3d viewsBox(const std::vector<CandidateView>& views, const std::vector<RobotInput>& robots);
 
 // Control effort of one view as NbvPlanner measures it: an RRT-Connect path through the robot's
 // OctoMap (distance: path) or the straight line (distance: euclidean). nullopt: unreachable.
 class Reachability {
  public:
-  Reachability(const NbvPlannerConfig& config, const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& object_box);
+  Reachability(const NbvPlannerConfig& config, const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& object_box,
+               const Eigen::AlignedBox3d& must_reach = Eigen::AlignedBox3d());
   std::optional<PlannedPath> plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
   int queries() const { return queries_; }
 

@@ -59,10 +59,17 @@ Eigen::AlignedBox3d boundingBox(const PointCloud& cloud) {
   return box;
 }
 
+Eigen::AlignedBox3d viewsBox(const std::vector<CandidateView>& views, const std::vector<RobotInput>& robots) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : views) box.extend(v.position);
+  for (const auto& r : robots) box.extend(r.pose.translation());
+  return box;
+}
+
 Reachability::Reachability(const NbvPlannerConfig& config, const SceneOccupancy& occupancy,
-                           const Eigen::AlignedBox3d& object_box)
+                           const Eigen::AlignedBox3d& object_box, const Eigen::AlignedBox3d& must_reach)
     : use_paths_(config.distance == "path") {
-  if (use_paths_) planner_ = std::make_unique<PathPlanner>(occupancy, object_box, config.path);
+  if (use_paths_) planner_ = std::make_unique<PathPlanner>(occupancy, object_box, config.path, must_reach);
 }
 
 std::optional<PlannedPath> Reachability::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {

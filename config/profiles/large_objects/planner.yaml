@@ -1,0 +1,23 @@
+# Profile `large_objects`: objects far larger than the cameras' range (a 250 m tower, a 300 m
+# ship). Merged over config/planner.yaml (profile:=large_objects in the launch files, --profile
+# large_objects in the batch tools, `profile: large_objects` for a strategy in an experiment).
+# The paper's rings stand 1.2-1.5 d_max out, beyond an 80 m camera's range around such objects,
+# and see nothing; the stand-off tiling keeps every view within half the range and covers the
+# object's height and top with overlapping image footprints (planning/candidate_views.h). The
+# z-buffer keeps a decision over ~100 candidates fast for teams of 8-32. A view sees a few percent
+# of such an object, so the novelty stop waits for less than 1% new points (tau 0.99, not 0.95),
+# and a mission may take more rounds (measured on the development ship: 8 robots end at coverage
+# 0.657 with tau 0.95 and 12 rounds, 0.793 with these; config/benchmark_scale.yaml).
+tau: 0.99
+max_iterations: 24
+planner:
+  candidates:
+    type: standoff
+    standoff_of_d_max: 0.6    # small objects: as ellipse_cap
+    standoff_of_range: 0.5    # large ones: at most half the camera's range from the footprint
+    overlap: 0.3
+  visibility:
+    type: zbuffer
+  path_planner:
+    max_total_time: 2.0   # CPU s of searches per decision: a robot that can reach none of ~100
+                          # views gives up in 2 s, not 100 x max_time (counted as path timeouts)

@@ -1,0 +1,41 @@
+# as run by mapnbv_evaluate (objects resolved)
+title: "MAP-NBV at scale: 250-300 m objects, teams of 8-32, 40 m range"
+scene: large_scene.yaml
+config_dir: .
+model: ../models_onnx/completion.onnx
+output: ../results/benchmark_scale
+jobs: 1
+motion_mode: fly
+comm_range: 40.0
+objects:
+  - manifest: ../data/procedural/manifest.yaml
+    source: procedural
+    class: watercraft
+    per_class: 1
+    size: 300.0
+  - manifest: ../data/procedural/manifest.yaml
+    source: procedural
+    class: tower
+    per_class: 1
+    size: 250.0
+strategies:
+  - type: map_nbv
+    profile: large_objects
+team_sizes: [8, 16, 32]
+seeds: [1]
+objects_resolved:
+  - id: watercraft_000
+    class: watercraft
+    source: procedural
+    mesh: /work/main/data/procedural/watercraft_000.obj
+    up_axis: z
+    size: 300
+    scale: 1
+  - id: tower_000
+    class: tower
+    source: procedural
+    mesh: /work/main/data/procedural/tower_000.obj
+    up_axis: z
+    size: 250
+    scale: 1
+commit: 4ffc52c211e4+dirty
