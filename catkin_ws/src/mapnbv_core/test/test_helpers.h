@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "mapnbv/sim/mesh.h"
 
@@ -58,10 +60,24 @@ inline TriangleMesh bumpyBlob(float radius, int subdivisions = 3) {
   return m;
 }
 
+// Folders made by tempDir, removed when the test program exits normally (a crash keeps them,
+// for a look at what the test wrote).
+struct TempDirs {
+  std::vector<std::filesystem::path> made;
+  ~TempDirs() {
+    for (const auto& d : made) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+
 inline std::string tempDir(const std::string& name) {
+  static TempDirs dirs;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("mapnbv_test_" + name + "_" + std::to_string(std::random_device{}()));
   std::filesystem::create_directories(dir);
+  dirs.made.push_back(dir);
   return dir.string();
 }
 
