@@ -169,6 +169,20 @@ NbvPlannerConfig smallPlannerConfig() {
   c.distance = "euclidean";
   return c;
 }
+// A wall x in [-0.2, 0.2], y in [-3, 3], z in [0, 4], scanned from both sides so that the air
+// around it is known free.
+SceneOccupancy wallScene() {
+  SceneOccupancy occ(0.2);
+  PointCloud wall;
+  for (double y = -3; y <= 3; y += 0.1)
+    for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
+  for (double y = -8; y <= 8; y += 2)
+    for (double z = 0.5; z <= 7; z += 1.5) {
+      occ.insertScan(Eigen::Vector3d(-5, y, z), wall);
+      occ.insertScan(Eigen::Vector3d(5, y, z), wall);
+    }
+  return occ;
+}
 }  // namespace
 
 TEST(InformationGain, ObservedAndClaimedVoxelsDoNotCount) {
@@ -218,17 +232,7 @@ TEST(NbvSelection, ClosestViewAboveLambdaOfMaxGain) {
 }
 
 TEST(PathPlanner, AroundAWallIsLongerThanTheStraightLine) {
-  // A wall x in [-0.2, 0.2], y in [-3, 3], z in [0, 4] between start and goal.
-  SceneOccupancy occ(0.2);
-  PointCloud wall;
-  for (double y = -3; y <= 3; y += 0.1)
-    for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
-  // Scan the wall from both sides so the air around it is known free.
-  for (double y = -8; y <= 8; y += 2)
-    for (double z = 0.5; z <= 7; z += 1.5) {
-      occ.insertScan(Eigen::Vector3d(-5, y, z), wall);
-      occ.insertScan(Eigen::Vector3d(5, y, z), wall);
-    }
+  const SceneOccupancy occ = wallScene();
   PathPlannerConfig cfg;
   cfg.robot_radius = 0.3;
   cfg.unknown_margin = 0.0;
@@ -463,15 +467,7 @@ TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
 // max_total_time bounds what one planner spends on searches: after it, goals that need a search
 // are unreachable and counted as timeouts; straight lines are still free.
 TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
-  SceneOccupancy occ(0.2);
-  PointCloud wall;
-  for (double y = -3; y <= 3; y += 0.1)
-    for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
-  for (double y = -8; y <= 8; y += 2)
-    for (double z = 0.5; z <= 7; z += 1.5) {
-      occ.insertScan(Eigen::Vector3d(-5, y, z), wall);
-      occ.insertScan(Eigen::Vector3d(5, y, z), wall);
-    }
+  const SceneOccupancy occ = wallScene();
   PathPlannerConfig cfg;
   cfg.robot_radius = 0.3;
   cfg.unknown_margin = 0.0;
