@@ -95,25 +95,6 @@ class PlotScale(unittest.TestCase):
         self.assertIn("cannot read", out.stderr)
 
 
-def run_with_xml(path):
-    import xml.etree.ElementTree as ET
-    result = unittest.TextTestRunner(verbosity=2).run(unittest.defaultTestLoader.loadTestsFromTestCase(PlotScale))
-    suite = ET.Element("testsuite", name="test_plot_scale", tests=str(result.testsRun),
-                       failures=str(len(result.failures)), errors=str(len(result.errors)))
-    failed = {t.id(): m for t, m in result.failures + result.errors}
-    for t in unittest.defaultTestLoader.loadTestsFromTestCase(PlotScale):
-        case = ET.SubElement(suite, "testcase", classname="PlotScale", name=t.id().split(".")[-1])
-        if t.id() in failed:
-            ET.SubElement(case, "failure", message="failed").text = failed[t.id()]
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    ET.ElementTree(suite).write(path)
-    return 0 if result.wasSuccessful() else 1
-
-
 if __name__ == "__main__":
-    if "--xml" in sys.argv:
-        i = sys.argv.index("--xml")
-        if i + 1 >= len(sys.argv):
-            sys.exit("--xml needs a file name")
-        sys.exit(run_with_xml(sys.argv[i + 1]))
-    unittest.main()
+    import junit_xml  # noqa: E402
+    sys.exit(junit_xml.main(sys.modules[__name__], "mapnbv_evaluation.test_plot_scale", "test_plot_scale"))
