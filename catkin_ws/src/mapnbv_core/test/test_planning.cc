@@ -407,6 +407,16 @@ TEST(PathPlanner, TheVolumeHoldsTheViewsItMustReach) {
   EXPECT_TRUE(same.bounds().isApprox(narrow.bounds()));
 }
 
+// A sphere seen from all around: its surface is occupied, the air around it free.
+SceneOccupancy sphereSeenFromAround(const PointCloud& sphere) {
+  SceneOccupancy occ(0.2);
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * M_PI * k / 16;
+    for (double z : {0.8, 2.0, 3.2}) occ.insertScan(Eigen::Vector3d(4 * std::cos(a), 4 * std::sin(a), z), sphere);
+  }
+  return occ;
+}
+
 // With path distances the prepared decision also holds the paths its claim-free selection
 // plans; the selection after the claims looks them up and plans only the others. The decisions
 // (views, paths, lengths, what was planned) are those of planning everything after the claims.
@@ -419,12 +429,7 @@ TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
   cfg.path.bounds_margin = 3.0;
   cfg.path.check_resolution = 0.1;
   NbvPlanner planner(cfg);
-  // The sphere seen from all around: its surface is occupied, the air around it free.
-  SceneOccupancy occ(0.2);
-  for (int k = 0; k < 16; ++k) {
-    const double a = 2 * M_PI * k / 16;
-    for (double z : {0.8, 2.0, 3.2}) occ.insertScan(Eigen::Vector3d(4 * std::cos(a), 4 * std::sin(a), z), predicted);
-  }
+  const SceneOccupancy occ = sphereSeenFromAround(predicted);
   const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
   const Transform here = views[0].pose();
   PointCloud observed;
@@ -462,6 +467,54 @@ TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
   }
   EXPECT_GT(chosen.size(), 1u);  // the claims changed the decisions
   EXPECT_TRUE(detour);           // and some path went around the sphere (RRT, not a line)
+}
+
+// A robot whose lower IDs will claim prepares the fallback before the claims; claims that leave
+// it nothing on the prediction then send it to the fallback, and the decision is the one made
+// when the fallback is prepared after them (views, paths, what was planned, the reason given).
+TEST(NbvSelection, FallbackPreparedBeforeTheClaimsDecidesTheSame) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 2});
+  const SceneOccupancy occ = sphereSeenFromAround(predicted);
+  PointCloud observed;
+  for (const auto& p : predicted)
+    if (p.x() > 0.6f) observed.push_back(p);
+  for (const std::string distance : {"euclidean", "path"}) {
+    SCOPED_TRACE(distance);
+    NbvPlannerConfig cfg = smallPlannerConfig();
+    cfg.distance = distance;
+    cfg.path.robot_radius = 0.2;
+    cfg.path.unknown_margin = 0.0;
+    cfg.path.bounds_margin = 3.0;
+    cfg.path.check_resolution = 0.1;
+    const NbvPlanner planner(cfg);
+    const Transform here = generateCandidateViews(predicted, cfg.candidates)[0].pose();
+    const PreparedDecision late = planner.prepare(here, observed, predicted, &occ, false);
+    const PreparedDecision early = planner.prepare(here, observed, predicted, &occ, true);
+    EXPECT_FALSE(late.fallback) << "the claim-free decision has gain: no fallback needed yet";
+    ASSERT_TRUE(early.fallback);
+    // The lower IDs claimed everything the prediction's views would see.
+    Claim all;
+    all.robot_id = 0;
+    for (const auto& c : late.candidates) all.voxels.insert(all.voxels.end(), c.new_voxels.begin(), c.new_voxels.end());
+    for (const std::vector<Claim>& claims : {std::vector<Claim>{}, std::vector<Claim>{all}}) {
+      const NbvDecision a = planner.decide(early, claims);
+      const NbvDecision b = planner.decide(late, claims);
+      const NbvDecision c = planner.decide(here, observed, predicted, &occ, claims);
+      EXPECT_EQ(a.fallback.empty(), claims.empty()) << a.fallback;
+      for (const NbvDecision* other : {&b, &c}) {
+        ASSERT_EQ(a.status, other->status);
+        ASSERT_EQ(a.index, other->index);
+        EXPECT_EQ(a.max_gain, other->max_gain);
+        EXPECT_EQ(a.fallback, other->fallback);
+        EXPECT_EQ(a.paths_planned, other->paths_planned);
+        ASSERT_EQ(a.status, NbvDecision::Status::kChosen);
+        EXPECT_EQ(a.chosen().path.waypoints, other->chosen().path.waypoints);
+        EXPECT_DOUBLE_EQ(a.chosen().distance, other->chosen().distance);
+      }
+    }
+    // A claim-free decision that already needs the fallback prepares it unasked.
+    EXPECT_TRUE(planner.prepare(here, predicted, predicted, &occ, false).fallback);
+  }
 }
 
 // max_total_time bounds what one planner spends on searches: after it, goals that need a search

@@ -349,6 +349,10 @@ class PlannerNodelet : public nodelet::Nodelet {
         NODELET_ERROR("planner %d: %s; waiting for a valid pose", robot_id_, e.what());
         continue;
       }
+      // Lower IDs that will claim first: the fallback is then prepared while waiting for them.
+      const bool claims_expected = std::any_of(members.begin(), members.end(), [&](int k) {
+        return k < robot_id_ && neighbours_.count(k) && neighbours_.at(k).beacon.active;
+      });
       l.unlock();
       bool ok = true;
       std::unique_ptr<mapnbv::SceneOccupancy> occupancy;  // outlives `prepared`, which points to it
@@ -361,7 +365,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (octomap_msg)
           occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
                                                          octomap_msg->resolution);
-        prepared = planner_->prepare(pose, observed, predicted, occupancy.get());
+        prepared = planner_->prepare(pose, observed, predicted, occupancy.get(), claims_expected);
       } catch (const mapnbv::InputError& e) {
         NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, static_cast<int>(round_),
                       e.what());

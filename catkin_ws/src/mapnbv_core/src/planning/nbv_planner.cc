@@ -174,7 +174,24 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
 }
 
 PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointCloud& observed,
-                                     const PointCloud& predicted, const SceneOccupancy* occupancy) const {
+                                     const PointCloud& predicted, const SceneOccupancy* occupancy,
+                                     bool claims_expected) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  NbvDecision claim_free;
+  PreparedDecision p = prepareCandidates(current_pose, observed, predicted, occupancy, &claim_free);
+  // Claims only take gain away: a claim-free decision that needs the fallback means every
+  // decision of this round does.
+  if (config_.fallback != "none" && !observed.empty() &&
+      (claims_expected || !fallbackReason(claim_free, observed).empty()))
+    p.fallback = std::make_shared<const PreparedDecision>(
+        prepareCandidates(current_pose, observed, fallbackPrediction(observed, current_pose), occupancy));
+  p.prepare_ms = msSince(t0);
+  return p;
+}
+
+PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, const PointCloud& observed,
+                                               const PointCloud& predicted, const SceneOccupancy* occupancy,
+                                               NbvDecision* claim_free) const {
   const auto t0 = std::chrono::steady_clock::now();
   PreparedDecision p;
   p.pose = current_pose;
@@ -187,11 +204,27 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
   for (const auto& v : views) p.views_box.extend(v.position);
   if (config_.distance == "path" && occupancy) {  // the paths the selection will most likely need
     std::vector<PathQuery> paths(p.candidates.size());
-    select(p, {}, &paths);
+    NbvDecision d = select(p, {}, &paths);
+    if (claim_free) *claim_free = std::move(d);
     p.paths = std::move(paths);
+  } else if (claim_free) {
+    *claim_free = select(p, {});
   }
   p.prepare_ms = msSince(t0);
   return p;
+}
+
+std::string NbvPlanner::fallbackReason(const NbvDecision& d, const PointCloud& observed) const {
+  const bool negligible = d.status == NbvDecision::Status::kChosen &&
+                          static_cast<double>(d.max_gain) < config_.fallback_min_gain * static_cast<double>(observed.size());
+  if (d.status == NbvDecision::Status::kChosen && !negligible) return "";
+  return negligible ? "the best gain (" + std::to_string(d.max_gain) + " voxels) is negligible"
+         : d.status == NbvDecision::Status::kNoGain ? "no candidate view would see anything new"
+                                                    : "no candidate view with gain was reachable";
+}
+
+PointCloud NbvPlanner::fallbackPrediction(const PointCloud& observed, const Transform& pose) const {
+  return fallback_ ? fallback_->predict(observed) : farSide(observed, pose.translation());
 }
 
 NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const {
@@ -199,17 +232,16 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
   const PointCloud& observed = prepared.observed;
   NbvDecision d = select(prepared, lower_id_claims);
   double prepare_ms = prepared.prepare_ms;
-  const bool negligible = d.status == NbvDecision::Status::kChosen &&
-                          static_cast<double>(d.max_gain) < config_.fallback_min_gain * static_cast<double>(observed.size());
-  if ((d.status != NbvDecision::Status::kChosen || negligible) && config_.fallback != "none" && !observed.empty()) {
-    const std::string why = negligible ? "the best gain (" + std::to_string(d.max_gain) + " voxels) is negligible"
-                            : d.status == NbvDecision::Status::kNoGain ? "no candidate view would see anything new"
-                                                                       : "no candidate view with gain was reachable";
-    // The fallback depends on the claims (it is needed only when they leave nothing): prepared
-    // here, after them.
-    const PointCloud alternative = fallback_ ? fallback_->predict(observed) : farSide(observed, prepared.pose.translation());
-    const PreparedDecision again = prepare(prepared.pose, observed, alternative, prepared.occupancy);
-    NbvDecision f = select(again, lower_id_claims);
+  const std::string why = fallbackReason(d, observed);
+  if (!why.empty() && config_.fallback != "none" && !observed.empty()) {
+    // Prepared before the claims where they were expected; otherwise here, after them.
+    PreparedDecision late;
+    const PreparedDecision* again = prepared.fallback.get();
+    if (!again) {
+      late = prepareCandidates(prepared.pose, observed, fallbackPrediction(observed, prepared.pose), prepared.occupancy);
+      again = &late;
+    }
+    NbvDecision f = select(*again, lower_id_claims);
     if (f.status == NbvDecision::Status::kChosen && f.max_gain > d.max_gain) {
       f.fallback = why + std::string(" on the prediction; planned on ") + config_.fallback + " of the observation";
       f.paths_planned += d.paths_planned;

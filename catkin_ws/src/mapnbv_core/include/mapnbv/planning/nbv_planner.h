@@ -28,8 +28,11 @@
 // paths the selection would plan if no claims came) needs only the robot's own fused state and
 // prediction, and runs as soon as they are ready, in parallel with the other robots;
 // decide(prepared, claims) then removes what the lower IDs claimed and selects, looking the
-// prepared paths up and planning only those the claims make it try besides. Decisions are
-// exactly those of doing both at once.
+// prepared paths up and planning only those the claims make it try besides. A robot whose
+// lower IDs will claim (or whose claim-free selection already needs it) also prepares the
+// fallback's candidates and paths there: in a large team the claims often leave a high ID
+// nothing, and the fallback would otherwise be the costly part of its turn in ID order.
+// Decisions are exactly those of doing both at once.
 #include <memory>
 #include <optional>
 #include <string>
@@ -125,6 +128,8 @@ struct PreparedDecision {
   // planning them while the higher IDs wait. Each query is seeded by its start and goal, so a
   // looked-up path is the one the selection would have planned.
   std::vector<PathQuery> paths;
+  // The same for the fallback prediction (null: prepared after the claims, if they need it).
+  std::shared_ptr<const PreparedDecision> fallback;
   double prepare_ms = 0.0;
 };
 
@@ -136,9 +141,11 @@ class NbvPlanner {
   // prediction (nothing to plan around).
   NbvDecision decide(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
                      const SceneOccupancy* occupancy, const std::vector<Claim>& lower_id_claims) const;
-  // The same decision in its two parts (see the top of this file).
+  // The same decision in its two parts (see the top of this file). `claims_expected`: lower IDs
+  // will claim this round, so the fallback is prepared too (it changes no decision, only when
+  // the work is done).
   PreparedDecision prepare(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
-                           const SceneOccupancy* occupancy) const;
+                           const SceneOccupancy* occupancy, bool claims_expected = false) const;
   NbvDecision decide(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const;
 
   // The gain part alone (also used by the centralized strategies). With `occupancy`, predicted
@@ -154,6 +161,13 @@ class NbvPlanner {
   // answers in prepared.paths are used where known.
   NbvDecision select(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims,
                      std::vector<PathQuery>* record = nullptr) const;
+  // prepare() without the fallback.
+  PreparedDecision prepareCandidates(const Transform& current_pose, const PointCloud& observed,
+                                     const PointCloud& predicted, const SceneOccupancy* occupancy,
+                                     NbvDecision* claim_free = nullptr) const;
+  // Why `d` (made on the prediction) calls for the fallback; empty: it does not.
+  std::string fallbackReason(const NbvDecision& d, const PointCloud& observed) const;
+  PointCloud fallbackPrediction(const PointCloud& observed, const Transform& pose) const;
   // Visible predicted voxels of each view that `observed` does not hold (sorted keys).
   std::vector<CandidateEvaluation> visibleUnobserved(const std::vector<CandidateView>& views, const PointCloud& observed,
                                                      const PointCloud& predicted, const SceneOccupancy* occupancy) const;

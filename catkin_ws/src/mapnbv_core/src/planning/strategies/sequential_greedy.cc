@@ -26,13 +26,15 @@ class SequentialGreedyStrategy : public TeamStrategy {
     std::vector<PreparedDecision> prepared;
     std::shared_ptr<const PointCloud> shared_prediction;  // central server: one prediction
     double slowest_prepare = 0.0;
-    for (const RobotInput& r : in.robots) {
+    for (std::size_t i = 0; i < in.robots.size(); ++i) {
+      const RobotInput& r = in.robots[i];
       const PointCloud observed = r.fusion->objectCloud().points();
       if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
       std::shared_ptr<const PointCloud> predicted = shared_prediction;
       if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
       if (predictOncePerGroup()) shared_prediction = predicted;
-      prepared.push_back(planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy()));
+      const bool claims_expected = i > 0;  // the lower IDs of the group claim before this robot selects
+      prepared.push_back(planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy(), claims_expected));
       predictions.push_back(predicted);
       slowest_prepare = std::max(slowest_prepare, prepared.back().prepare_ms);
     }
