@@ -63,6 +63,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
            sim_->scene().targetSize(), sim_->scene().groundTruth().size(), (ros::WallTime::now() - t0).toSec());
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", kTfQueueSize);
   ground_truth_pub_ = pnh_.advertise<sensor_msgs::PointCloud2>("ground_truth", 1, true);
   target_info_pub_ = pnh_.advertise<mapnbv_msgs::TargetInfo>("target_info", 1, true);
   io_.resize(sim_->numRobots());
@@ -220,7 +221,10 @@ void SimulatorRos::publishPoses(bool record) {
     t.transform = toTransform(mapnbv::Transform(Eigen::AngleAxisd(sim_->robot(i).gimbal_pitch, Eigen::Vector3d::UnitY())));
     tfs.push_back(t);
   }
-  if (!tfs.empty()) tf_.sendTransform(tfs);
+  if (tfs.empty()) return;
+  tf2_msgs::TFMessage m;
+  m.transforms = std::move(tfs);
+  tf_pub_.publish(m);
 }
 
 void SimulatorRos::publishState(int id) {

@@ -19,7 +19,7 @@
 #include <ros/ros.h>
 #include <std_msgs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -86,7 +86,11 @@ class SimulatorRos {
   std::unique_ptr<mapnbv::Simulator> sim_;
   std::vector<RobotIo> io_;
   ros::Publisher clock_pub_, ground_truth_pub_, target_info_pub_;
-  tf2_ros::TransformBroadcaster tf_;
+  // /tf with a deep queue: a flight publishes one message per time step in a burst, faster than
+  // a busy listener reads; tf2_ros::TransformBroadcaster's 100 messages then drop the oldest,
+  // and a capture whose own transform was dropped gets an interpolated (wrong) pose.
+  static constexpr std::uint32_t kTfQueueSize = 20000;
+  ros::Publisher tf_pub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::mutex mutex_;
   std::condition_variable cv_;
