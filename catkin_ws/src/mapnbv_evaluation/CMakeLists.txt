@@ -28,6 +28,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(pyunit test_make_report pyunit-test_make_report.xml
     COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_make_report.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_make_report.xml"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  catkin_run_tests_target(pyunit test_report_statistics pyunit-test_report_statistics.xml
+    COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report_statistics.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_report_statistics.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   catkin_run_tests_target(pyunit test_plot_scale pyunit-test_plot_scale.xml
     COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_scale.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_plot_scale.xml"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
