@@ -20,7 +20,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Thin ROS layer: parameter mapping, message conversions, the simulator front end, rviz markers.
 add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc
-  src/robot_state_store.cc src/tf_listener.cc)
+  src/robot_state_store.cc src/tf_listener.cc src/planner_messages.cc)
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 
@@ -49,6 +49,9 @@ target_link_libraries(team_adversary mapnbv_ros ${catkin_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cc)
   target_link_libraries(test_conversions mapnbv_ros ${catkin_LIBRARIES} gtest_main)
+  catkin_add_gtest(test_planner_messages test/test_planner_messages.cc)
+  target_link_libraries(test_planner_messages mapnbv_ros ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(test_planner_messages ${catkin_EXPORTED_TARGETS})
   catkin_add_gtest(test_robot_state_store test/test_robot_state_store.cc)
   target_link_libraries(test_robot_state_store mapnbv_ros ${catkin_LIBRARIES} gtest_main)
   find_package(rostest REQUIRED)

@@ -49,6 +49,7 @@
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/novelty.h"
 #include "mapnbv_ros/conversions.h"
+#include "mapnbv_ros/planner_messages.h"
 #include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
 #include "mapnbv_ros/team_auth_ros.h"
@@ -516,23 +517,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   void broadcastClaim(int round, const mapnbv::NbvDecision* d) {
-    mapnbv_msgs::Claim c;
-    c.header.stamp = ros::Time::now();
-    c.header.frame_id = world_frame_;
-    c.robot_id = robot_id_;
-    c.round = round;
-    c.voxel_size = config_.voxel_size;
-    c.holding = d == nullptr;
-    if (d) {
-      const auto& e = d->chosen();
-      c.view = toPose(e.view.pose());
-      c.gain = static_cast<std::uint32_t>(e.gain);
-      c.voxels.reserve(e.new_voxels.size());
-      for (const auto& k : e.new_voxels)
-        if (mapnbv::packableKey(k)) c.voxels.push_back(mapnbv::packVoxelKey(k));
-    } else {
-      c.view = state_.pose;
-    }
+    mapnbv_msgs::Claim c = claimMessage(robot_id_, round, config_.voxel_size, world_frame_, ros::Time::now(), d, state_.pose);
     last_claim_ = c;
     have_claim_ = true;
     inbox_->sign(&c, "claims");
@@ -563,22 +548,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.inbox = inbox_->counts();
     s.absent.assign(absent_.begin(), absent_.end());
     if (d) {
-      s.max_gain = static_cast<std::uint32_t>(d->max_gain);
-      s.planning_ms = d->planning_ms;
-      s.prepare_ms = d->prepare_ms;
-      s.select_ms = d->select_ms;
+      fillDecision(*d, &s);
       s.claim_wait_ms = claim_wait_ms_;
-      s.candidates = static_cast<std::uint32_t>(d->candidates.size());
-      s.paths_planned = d->paths_planned;
-      s.fallback = d->fallback;
-      if (d->status == mapnbv::NbvDecision::Status::kChosen) {
-        s.gain = static_cast<std::uint32_t>(d->chosen().gain);
-        s.path_length = d->chosen().distance;
-        s.view_index = d->index;
-        s.view.x = d->chosen().view.position.x();
-        s.view.y = d->chosen().view.position.y();
-        s.view.z = d->chosen().view.position.z();
-      }
     }
     status_pub_.publish(s);
   }
@@ -593,19 +564,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       goal_view_pub_.publish(g);
       return;
     }
-    nav_msgs::Path path;
-    path.header.frame_id = world_frame_;
-    path.header.stamp = ros::Time::now();
-    const auto& w = e.path.waypoints;
-    for (size_t i = 1; i < w.size(); ++i) {
-      geometry_msgs::PoseStamped ps;
-      ps.header = path.header;
-      // Face along the flight until the last waypoint, which takes the view's yaw.
-      const bool last = i + 1 == w.size();
-      const double yaw = last ? e.view.yaw : mapnbv::yawFacing(w[i - 1], w[i]);
-      ps.pose = toPose(mapnbv::poseFromXYZYaw(w[i], yaw, last ? e.view.pitch : 0.0));  // pitch: the camera gimbal
-      path.poses.push_back(ps);
-    }
+    const nav_msgs::Path path = flightPath(e, world_frame_, ros::Time::now());
     if (path.poses.empty()) {
       capture_pub_.publish(std_msgs::Empty());
       return;
