@@ -94,7 +94,7 @@ foreach(tool benchmark_sensing benchmark_planning benchmark_completion mesh_info
   target_link_libraries(mapnbv_${tool} mapnbv_core)
   set_target_properties(mapnbv_${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CORE_BIN_DIR})
 endforeach()
-target_sources(mapnbv_evaluate PRIVATE tools/evaluate_job.cc)
+target_sources(mapnbv_evaluate PRIVATE tools/evaluate_job.cc tools/evaluate_slurm.cc)
 foreach(tool run_mission evaluate view_space_ceiling evaluate_completion)
   target_compile_definitions(mapnbv_${tool} PRIVATE
     MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config"

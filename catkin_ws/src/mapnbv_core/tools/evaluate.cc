@@ -7,6 +7,7 @@
 //       [--per-class N] [--class NAME]
 //       [--strategies map_nbv,frontier] [--team-sizes 2,4,6] [--seeds 1,2] [--only OBJECT_ID,...]
 //       [--trace] [--no-merge] [--force] [--list]
+//       [--slurm [--slurm-arg OPT]... [--slurm-cpus N] [--slurm-wait]] [--merge-only]
 //
 // Objects come from manifests (data/procedural/manifest.yaml, data/flightgear/manifest.yaml) or
 // from any folder of meshes (obj, ply, stl, off, ac, dae, 3ds, fbx, gltf, glb) with an up axis
@@ -18,7 +19,11 @@
 // Resumable: a run whose results exist is skipped (unless --force). --trace also saves each
 // mission's trace (evaluation/mission_trace.h; mapnbv_render_trace draws it), rerunning finished
 // runs that have none (missions are deterministic: the numbers stay the same); --no-merge leaves
-// rounds.csv / runs.csv as they are (for a partial rerun of a larger experiment). Output folder:
+// rounds.csv / runs.csv as they are (for a partial rerun of a larger experiment); --merge-only
+// runs nothing and merges what is there. --slurm submits the missions to Slurm instead of
+// running them here: one array task per mission (--jobs N: at most N at once; --slurm-cpus
+// threads each; --slurm-arg passes an option to sbatch, e.g. --slurm-arg --partition=cpu) and a
+// merge job after them (evaluate_slurm.h); --slurm-wait blocks until the merge has ended. Output folder:
 //   runs/<object>/<strategy>_n<team>_s<seed>.{job.yaml,rounds.csv,run.csv,ply,log,trace/}
 //   rounds.csv  one row per robot per planning round (all runs)
 //   runs.csv    one row per mission
@@ -44,6 +49,7 @@
 
 #include "mapnbv/common/command_line.h"
 #include "evaluate_job.h"
+#include "evaluate_slurm.h"
 #include "mapnbv/evaluation/mission_runner.h"
 #include "mapnbv/evaluation/object_manifest.h"
 #include "mapnbv/mapping/point_cloud_io.h"
@@ -59,8 +65,10 @@ const char* kUsage =
     "  [--objects MANIFEST_OR_FOLDER]... [--up-axis z] [--size 20 | --size 0 --scale 0.01]\n"
     "  [--per-class N] [--class NAME] [--strategies map_nbv,frontier] [--team-sizes 2,4,6]\n"
     "  [--seeds 1,2] [--only OBJECT_ID,...] [--trace] [--no-merge] [--force] [--list]\n"
+    "  [--slurm [--slurm-arg OPT]... [--slurm-cpus N] [--slurm-wait]] [--merge-only]\n"
     "Batch evaluator: missions over objects x strategies x team sizes x seeds, one worker process\n"
-    "each; resumable; writes rounds.csv, runs.csv and experiment.yaml (see tools/evaluate.cc).\n";
+    "each (here, or with --slurm one Slurm array task each, then a merge job); resumable; writes\n"
+    "rounds.csv, runs.csv and experiment.yaml (see tools/evaluate.cc).\n";
 
 [[noreturn]] void usage(const std::string& message) {
   std::fprintf(stderr, "mapnbv_evaluate: %s\n%s", message.c_str(), kUsage);
@@ -134,7 +142,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> objects_cli;
   int jobs_cli = 0, per_class_cli = -1;
   double size_cli = -1.0, scale_cli = -1.0;
-  bool force = false, list_only = false, settings_trace = false, no_merge = false;
+  bool force = false, list_only = false, settings_trace = false, no_merge = false, merge_only = false;
+  SlurmOptions slurm;
+  std::vector<std::string> merge_command;  // this command line for the Slurm merge job
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {
     const std::string a = p.flag();
@@ -156,7 +166,31 @@ int main(int argc, char** argv) {
     else if (a == "--no-merge") no_merge = true;
     else if (a == "--only") only_cli = p.value();
     else if (a == "--list") list_only = true;
+    else if (a == "--merge-only") merge_only = true;
+    else if (a == "--slurm") slurm.enabled = true;
+    else if (a == "--slurm-arg") slurm.args.push_back(p.value());
+    else if (a == "--slurm-cpus") slurm.cpus_per_task = p.intIn(1, 1024);
+    else if (a == "--slurm-wait") slurm.wait = true;
     else p.unknown();
+  }
+  if (!slurm.enabled && (!slurm.args.empty() || slurm.wait || slurm.cpus_per_task != 1))
+    usage("--slurm-arg, --slurm-cpus and --slurm-wait need --slurm");
+  if (slurm.enabled && (merge_only || no_merge)) usage("--slurm submits a merge job itself: not with --merge-only or --no-merge");
+  {
+    // The merge job repeats the selection without the Slurm options (and without --jobs / --force).
+    merge_command.push_back(fs::read_symlink("/proc/self/exe").string());
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--slurm" || a == "--slurm-wait" || a == "--force") continue;
+      if (a == "--slurm-arg" || a == "--slurm-cpus" || a == "--jobs") {
+        ++i;
+        continue;
+      }
+      merge_command.push_back(a);
+      if ((a == "--experiment" || a == "--out" || a == "--objects") && i + 1 < argc)
+        merge_command.push_back(fs::absolute(argv[++i]).string());  // the job may start elsewhere
+    }
+    merge_command.push_back("--merge-only");
   }
   if (experiment.empty()) experiment = std::string(MAPNBV_CONFIG_DIR) + "/benchmark.yaml";
 
@@ -189,7 +223,8 @@ int main(int argc, char** argv) {
     if (jobs_cli > 0) jobs = jobs_cli;
     if (jobs < 1) usage("--jobs / jobs: expected >= 1");
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    settings.threads_per_job = std::max(1, static_cast<int>(cores) / jobs);
+    settings.threads_per_job = slurm.enabled ? slurm.cpus_per_task : std::max(1, static_cast<int>(cores) / jobs);
+    slurm.max_parallel = slurm.enabled ? jobs_cli : 0;
 
     if (!objects_cli.empty()) {
       for (const auto& o : objects_cli)
@@ -322,26 +357,36 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  const fs::path out(out_dir);
+  const fs::path out = fs::absolute(out_dir);
   std::vector<const Job*> todo;
+  std::vector<std::string> failures;
   int skipped = 0;
   for (const auto& j : all_jobs) {
     fs::create_directories((out / j.stem).parent_path());
     const bool traced = !settings.trace || fs::exists(out / (j.stem + ".trace") / "trace.yaml");
-    if (!force && traced && fs::exists(out / (j.stem + ".run.csv"))) {
+    if ((!force || merge_only) && traced && fs::exists(out / (j.stem + ".run.csv"))) {
       ++skipped;
+      continue;
+    }
+    if (merge_only) {  // nothing runs: a mission without results is missing from the tables
+      failures.push_back(j.stem);
       continue;
     }
     writeJobFile(out / (j.stem + ".job.yaml"), j, settings);
     todo.push_back(&j);
   }
-  if (skipped) std::printf("resuming: %d missions already done, %zu to run\n", skipped, todo.size());
+  if (skipped && !merge_only) std::printf("resuming: %d missions already done, %zu to run\n", skipped, todo.size());
+  if (merge_only) std::printf("merge only: %d missions have results, %zu have none\n", skipped, failures.size());
   std::fflush(stdout);
+  if (slurm.enabled && !todo.empty()) {
+    std::vector<std::string> files;
+    for (const Job* j : todo) files.push_back((out / (j->stem + ".job.yaml")).string());
+    return submitToSlurm(out, files, fs::read_symlink("/proc/self/exe").string(), merge_command, slurm);
+  }
 
   // Worker processes, `jobs` at a time.
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::map<pid_t, const Job*> running;
-  std::vector<std::string> failures;
   std::size_t next = 0, done = 0;
   const auto start = std::chrono::steady_clock::now();
   double busy_s = 0.0;
@@ -439,6 +484,7 @@ int main(int argc, char** argv) {
   }
   std::printf("done: %zu missions in the tables (%s), %zu run now in %s (%.0f CPU-process seconds), %zu failed\n", merged,
               (out / "runs.csv").string().c_str(), done, formatDuration(total).c_str(), busy_s, failures.size());
-  for (const auto& f : failures) std::printf("  failed: %s (log: %s.log)\n", f.c_str(), (out / f).string().c_str());
+  for (const auto& f : failures)
+    std::printf("  %s: %s (log: %s.log)\n", merge_only ? "no results" : "failed", f.c_str(), (out / f).string().c_str());
   return failures.empty() ? 0 : 3;
 }
