@@ -117,7 +117,8 @@ if(catkin_FOUND)
       catkin_add_gtest(${t} test/${t}.cc WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
       target_link_libraries(${t} mapnbv_core gtest_main)
       target_compile_definitions(${t} PRIVATE MAPNBV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
-        MAPNBV_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx")
+        MAPNBV_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../models_onnx"
+        MAPNBV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config")
     endforeach()
   endif()
 else()

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "mapnbv/common/config_reader.h"
 #include "mapnbv/planning/candidate_views.h"
 #include "mapnbv/sim/simulator.h"
@@ -95,4 +97,20 @@ TEST(Config, MissingTargetAndBrokenYaml) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("nope.yaml"), std::string::npos);
   }
+}
+
+// Every scene the project ships parses, and its target mesh exists (a typo in a shipped file
+// would otherwise surface only when someone runs that experiment).
+TEST(Config, ShippedScenesParse) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(MAPNBV_CONFIG_DIR)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 11 || name.compare(name.size() - 11, 11, "_scene.yaml") != 0) continue;
+    SCOPED_TRACE(name);
+    SimulatorConfig c;
+    ASSERT_NO_THROW(c = SimulatorConfig::fromFile(e.path().string()));
+    EXPECT_TRUE(std::filesystem::exists(c.scene.target.mesh)) << c.scene.target.mesh;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 3);  // default, large, hard
 }

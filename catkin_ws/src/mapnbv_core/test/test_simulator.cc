@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <yaml-cpp/yaml.h>
+
+#include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/sim/mesh_io.h"
 #include "mapnbv/sim/simulator.h"
@@ -187,4 +190,54 @@ TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
     const double dx = std::max(0.0, std::abs(p.x()) - 30.0), dy = std::max(0.0, std::abs(p.y()) - 3.0);
     EXPECT_NEAR(std::hypot(dx, dy), 8.0, 1e-6) << seed;  // (the start spacing is 0)
   }
+}
+
+// Surroundings are sized and placed by the target: two walls along its long side at the gap,
+// trees on the ring outside it; all are obstacles (the camera sees them as such, they block
+// flights), and the trees' azimuths follow the seed.
+TEST(Scene, SurroundingsFollowTheTarget) {
+  const std::string dir = test::tempDir("scene_surroundings");
+  writeObj(dir + "/hull.obj", test::box({-10, -2, 0}, {10, 2, 3}));  // 20 m long along x
+  SceneConfig c;
+  c.target.mesh = dir + "/hull.obj";
+  c.target.placement.anchor = "origin";
+  c.ground_truth.samples = 200;
+  c.ground_plane.enabled = true;
+  c.surroundings.walls = 2;
+  c.surroundings.trees = 5;
+  const Scene scene(c, 1);
+  ASSERT_EQ(scene.obstacles().size(), 7u);
+  for (int k = 0; k < 2; ++k) {  // walls: along x, 1.4 x 20 m long, 0.35 x 20 m beside the box, 8 m high
+    const Eigen::AlignedBox3f w = scene.obstacles()[k].bounds();
+    EXPECT_NEAR(w.sizes().x(), 28.f, 1e-4);
+    EXPECT_NEAR(std::min(std::abs(w.min().y()), std::abs(w.max().y())), 2.f + 7.f, 1e-4);
+    EXPECT_NEAR(w.max().z(), 8.f, 1e-4);
+    EXPECT_NEAR(w.min().z(), 0.f, 1e-4);
+  }
+  EXPECT_GT(scene.obstacles()[0].bounds().min().y(), 0.f);  // one on each side
+  EXPECT_LT(scene.obstacles()[1].bounds().max().y(), 0.f);
+  for (int k = 2; k < 7; ++k) {  // trees 18 m from the centre, clear of the target
+    const Eigen::Vector3f t = scene.obstacles()[k].bounds().center();
+    EXPECT_NEAR(std::hypot(t.x(), t.y()), 18.f, 1e-3);
+    EXPECT_FALSE(scene.obstacles()[k].bounds().intersects(scene.targetBounds()));
+  }
+  // A flight through a wall is blocked; the camera inside a tree is inside geometry.
+  EXPECT_TRUE(scene.segmentBlocked(Eigen::Vector3d(0, 5, 2), Eigen::Vector3d(0, 15, 2)));
+  EXPECT_TRUE(scene.insideGeometry(scene.obstacles()[2].bounds().center().cast<double>()));
+  // Another seed: other azimuths.
+  const Scene other(c, 2);
+  EXPECT_FALSE(other.obstacles()[2].bounds().center().isApprox(scene.obstacles()[2].bounds().center(), 1e-3f));
+}
+
+TEST(Scene, SurroundingsKeysAreChecked) {
+  const std::string dir = test::tempDir("scene_surroundings_keys");
+  writeObj(dir + "/box.obj", test::box({-1, -1, 0}, {1, 1, 2}));
+  auto parse = [&](const std::string& surroundings) {
+    ConfigReader r(YAML::Load("target: {mesh: " + dir + "/box.obj}\nsurroundings: " + surroundings), "scene");
+    return SceneConfig::fromConfig(r);
+  };
+  EXPECT_EQ(parse("{walls: 1, trees: 3}").surroundings.trees, 3);
+  EXPECT_THROW(parse("{walls: 3}"), InputError);
+  EXPECT_THROW(parse("{trees: 2, tree_ring_of_size: 0.4}"), InputError);  // inside the target
+  EXPECT_THROW(parse("{wall_gap: 1}"), InputError);                        // unknown key
 }

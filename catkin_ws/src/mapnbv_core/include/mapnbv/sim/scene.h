@@ -32,9 +32,24 @@ struct GroundTruthConfig {
   int exterior_directions = 64;
 };
 
+// Obstacles made around the target once it is placed, sized by it (objects of any size get the
+// same surroundings): walls beside its long horizontal side, like a hangar's, and trees (boxes)
+// on a ring around it at seeded azimuths. They block views and paths like mesh obstacles.
+struct SurroundingsConfig {
+  int walls = 0;                      // 0, 1 (on the +side) or 2 walls along the target's long side
+  double wall_gap_of_size = 0.35;     // between the target's box and a wall, x target size
+  double wall_height_of_size = 0.4;
+  double wall_length_of_size = 1.4;   // along the long side, centred on the target
+  int trees = 0;
+  double tree_ring_of_size = 0.9;     // distance of the trees from the box centre, x target size
+  double tree_height_of_size = 0.4;
+  double tree_width_of_size = 0.08;
+};
+
 struct SceneConfig {
   SceneObjectConfig target;
   std::vector<SceneObjectConfig> obstacles;
+  SurroundingsConfig surroundings;
   GroundPlaneConfig ground_plane;
   GroundTruthConfig ground_truth;
 
