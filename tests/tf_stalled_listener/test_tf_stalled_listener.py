@@ -7,6 +7,7 @@ interpolating between an en-route pose and the goal (a shifted copy of the surfa
 changes with machine load). The listener here is stopped (SIGSTOP) for the whole flight of 8
 robots' transforms, then let go; every time step's stamp must have arrived. Starts its own master."""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -33,9 +34,29 @@ def done(*_):
 signal.signal(signal.SIGTERM, done)
 rospy.init_node("tf_recorder", disable_signals=True)
 rospy.Subscriber("/tf", TFMessage, on_tf, queue_size=None)
-while True:
-    time.sleep(0.05)
+while True:  # the newest stamp heard, for the test to know when it has caught up
+    with open(sys.argv[1] + ".newest", "w") as f:
+        f.write("%.4f" % (stamps[-1] if stamps else -1.0))
+    time.sleep(0.2)
 '''
+
+
+def robot_state(env):
+    """(captures, moving, stamp) of robot 0's latched state, or None."""
+    p = subprocess.run(["rostopic", "echo", "-n", "1", "/robot_0/state"], env=env, capture_output=True, text=True,
+                       timeout=60)
+    fields = dict(re.findall(r"^\s*(captures|moving|secs|nsecs): (\S+)$", p.stdout, re.M))
+    if "captures" not in fields:
+        return None
+    return int(fields["captures"]), fields["moving"] == "True", int(fields["secs"]) + 1e-9 * int(fields["nsecs"])
+
+
+def wait_until(ready, timeout, what):
+    deadline = time.time() + timeout
+    while not ready():
+        if time.time() > deadline:
+            raise AssertionError("%s within %.0f s" % (what, timeout))
+        time.sleep(0.5)
 
 
 def path_message(legs):
@@ -78,9 +99,28 @@ class TfStalledListener(unittest.TestCase):
             legs = 72  # ~3,000 m in all: ~7,500 time steps, each one /tf message with 16 transforms
             subprocess.run(["rostopic", "pub", "-1", "/robot_0/goal_path", "nav_msgs/Path", path_message(legs)],
                            env=env, check=True, capture_output=True)
-            time.sleep(8.0)  # the flight runs in a burst meanwhile (simulated time is not paced)
+            # The flight runs in a burst meanwhile (simulated time is not paced); it has ended when
+            # robot 0's arrival capture is counted (its start capture is the first).
+            arrival = []
+
+            def arrived():
+                st = robot_state(env)
+                if st and st[0] >= 2 and not st[1]:
+                    arrival.append(st[2])
+                return bool(arrival)
+            wait_until(arrived, 600, "robot 0 did not arrive")
             os.kill(recorder.pid, signal.SIGCONT)
-            time.sleep(6.0)
+
+            def caught_up():
+                try:
+                    with open(stamps_file + ".newest") as f:
+                        return float(f.read() or -1) >= arrival[0] - 1e-3
+                except (OSError, ValueError):
+                    return False
+            try:  # what the listener was sent arrives; what was dropped never does
+                wait_until(caught_up, 120, "the listener did not hear the arrival's transform")
+            except AssertionError:
+                pass  # the stamps say what is missing
             os.kill(recorder.pid, signal.SIGTERM)
             recorder.wait(30)
             with open(stamps_file) as f:

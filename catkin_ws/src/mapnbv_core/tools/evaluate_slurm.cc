@@ -91,7 +91,7 @@ int submitToSlurm(const fs::path& out, const std::vector<std::string>& job_files
   if (!after.empty()) line += " --dependency=afterany" + after;
   line += " " + shellQuote((dir / "merge.sh").string());
   std::string id;
-  if (!o.wait) std::fflush(stdout);
+  std::fflush(stdout);  // the array lines show before a --slurm-wait blocks
   const int rc = capture(line, &id);
   if (id.empty()) {
     std::fprintf(stderr, "mapnbv_evaluate: --slurm: submitting the merge job failed (exit status %d)\n", rc);
