@@ -176,9 +176,10 @@ int main(int argc, char** argv) {
   if (!slurm.enabled && (!slurm.args.empty() || slurm.wait || slurm.cpus_per_task != 1))
     usage("--slurm-arg, --slurm-cpus and --slurm-wait need --slurm");
   if (slurm.enabled && (merge_only || no_merge)) usage("--slurm submits a merge job itself: not with --merge-only or --no-merge");
-  {
+  const std::string self = fs::read_symlink("/proc/self/exe").string();  // workers and the merge job run it
+  if (slurm.enabled) {
     // The merge job repeats the selection without the Slurm options (and without --jobs / --force).
-    merge_command.push_back(fs::read_symlink("/proc/self/exe").string());
+    merge_command.push_back(self);
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--slurm" || a == "--slurm-wait" || a == "--force") continue;
@@ -381,11 +382,10 @@ int main(int argc, char** argv) {
   if (slurm.enabled && !todo.empty()) {
     std::vector<std::string> files;
     for (const Job* j : todo) files.push_back((out / (j->stem + ".job.yaml")).string());
-    return submitToSlurm(out, files, fs::read_symlink("/proc/self/exe").string(), merge_command, slurm);
+    return submitToSlurm(out, files, self, merge_command, slurm);
   }
 
   // Worker processes, `jobs` at a time.
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::map<pid_t, const Job*> running;
   std::size_t next = 0, done = 0;
   const auto start = std::chrono::steady_clock::now();
