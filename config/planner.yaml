@@ -19,6 +19,9 @@ planner:
   fallback: far_side      # no gain / nothing reachable / negligible gain on the prediction: plan again on
                           # far_side (the observation's reflection behind itself) | principal_symmetry | mirror | none
   fallback_min_gain: 0.01 # x observed voxels: a best gain below this counts as none
+  min_gain_ratio: 0.0     # x predicted surface voxels: a view that would see less new surface is not worth a
+                          # flight: hold (the novelty stop follows); 0: any gain (paper)
+  refute_unseen: false    # predicted voxels a view taken was to see and did not are dropped (nbv_planner.h)
   candidates:
     type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff (candidate_views.h)
     step_deg: 30.0

@@ -7,6 +7,8 @@ tau: 0.95
 planner:
   lambda: 0.9
   fallback: none
+  min_gain_ratio: 0.0
+  refute_unseen: false
   candidates:
     type: paper
     step_deg: 30.0

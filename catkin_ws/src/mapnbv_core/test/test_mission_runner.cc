@@ -252,3 +252,32 @@ TEST(MissionRobustness, FallbackPlansOnTheObservationWhenThePredictionGivesNothi
   for (const auto& r : records) fallbacks += !r.fallback.empty();
   EXPECT_GT(fallbacks, 0) << "the rescue must be the fallback's, and said";
 }
+
+// min_gain_ratio and refute_unseen on the L-shaped building, whose principal-symmetry
+// prediction has surface no view shows: with both, the robots drop what their views did not
+// show, hold once no view is worth a flight and stop by novelty; without, they chase the
+// phantom surface to the round cap, for no more coverage.
+TEST(MissionRunner, RefutedPhantomsAndCrumbsEndTheMissionSooner) {
+  MissionConfig c = boxMission("runner_min_gain");
+  c.stopping.tau = 0.99;
+  c.stopping.max_iterations = 10;
+  const auto chase = MissionRunner(c).run();
+  c.strategy.planner.min_gain_ratio = 0.02;
+  c.strategy.planner.refute_unseen = true;
+  const auto smart = MissionRunner(c).run();
+  auto rounds = [](const std::vector<RoundRecord>& rs) {
+    int n = 0;
+    for (const auto& r : rs) n = std::max(n, r.round + 1);
+    return n;
+  };
+  EXPECT_EQ(rounds(chase), c.stopping.max_iterations + 1);
+  EXPECT_LT(rounds(smart), rounds(chase) - 1);
+  EXPECT_GE(smart.back().team.coverage, chase.back().team.coverage - 0.01);
+  int holds = 0, stops = 0;
+  for (const auto& r : smart) {
+    holds += r.status == "no_gain";
+    stops += r.status == "stopped";
+  }
+  EXPECT_GT(holds, 0);
+  EXPECT_EQ(stops, 2);
+}

@@ -98,6 +98,21 @@ TEST(StoppingRule, NoveltyAboveTauStops) {
   EXPECT_TRUE(rule.shouldStop(0, 1000, rule.max_iterations));
 }
 
+TEST(StoppingRule, ReadNamesTheKeyThatIsOutOfRange) {
+  StoppingRule rule;
+  ConfigReader ok(YAML::Load("{tau: 0.9, max_iterations: 7}"), "planner.yaml");
+  rule.read(ok);
+  EXPECT_DOUBLE_EQ(rule.tau, 0.9);
+  EXPECT_EQ(rule.max_iterations, 7);
+  ConfigReader bad(YAML::Load("{tau: 1.5}"), "planner.yaml");
+  try {
+    rule.read(bad);
+    FAIL() << "tau 1.5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tau"), std::string::npos) << e.what();
+  }
+}
+
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/path_planner.h"
 #include "mapnbv/planning/visibility.h"
@@ -538,4 +553,91 @@ TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
   const auto straight = capped.plan(a, Eigen::Vector3d(-3, 2, 2));  // no search needed
   ASSERT_TRUE(straight.has_value());
   EXPECT_NEAR(straight->length, 2.0, 1e-9);
+}
+
+// min_gain_ratio: a view that would see less new surface than that share of the predicted
+// surface is not worth a flight, and the robot holds; new surface leaves out the predicted voxels
+// next to observed ones (a point a fraction of a voxel off the observed surface).
+TEST(NbvSelection, MinGainRatioHoldsForCrumbs) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
+  PointCloud observed;  // all but the cap behind x = -0.8
+  for (const auto& p : predicted)
+    if (p.x() > -0.8f) observed.push_back(p);
+  NbvPlannerConfig cfg = smallPlannerConfig();
+  cfg.fallback = "none";
+  const Transform here = generateCandidateViews(predicted, cfg.candidates)[0].pose();
+  const NbvDecision every_gain = NbvPlanner(cfg).decide(here, observed, predicted, nullptr, {});
+  ASSERT_EQ(every_gain.status, NbvDecision::Status::kChosen);  // ratio 0: the paper
+  EXPECT_EQ(every_gain.min_gain, 0u);
+  const std::size_t cap_gain = every_gain.chosen().gain;
+
+  cfg.min_gain_ratio = 0.5;  // half the sphere: the cap is far less
+  const NbvPlanner strict(cfg);
+  const PreparedDecision prepared = strict.prepare(here, observed, predicted, nullptr, true);
+  EXPECT_GT(prepared.surface_voxels, 4 * cap_gain);
+  ASSERT_TRUE(prepared.near_observed);
+  const std::size_t cap_new_surface = NbvPlanner::newSurface(every_gain.chosen(), prepared);
+  EXPECT_LT(cap_new_surface, cap_gain);  // the band next to the observed edge is left out
+  EXPECT_GT(cap_new_surface, cap_gain / 4);
+  const NbvDecision hold = strict.decide(prepared, {});
+  EXPECT_EQ(hold.status, NbvDecision::Status::kNoGain);
+  EXPECT_EQ(hold.min_gain, (prepared.surface_voxels + 1) / 2);
+  EXPECT_GT(hold.max_gain, 0u);
+  EXPECT_NE(hold.describe().find("holding position"), std::string::npos) << hold.describe();
+  EXPECT_EQ(strict.decide(here, observed, predicted, nullptr, {}).status, NbvDecision::Status::kNoGain);
+
+  // A ratio the cap passes; the lower IDs claimed all of it but 3 voxels: hold.
+  cfg.min_gain_ratio = 0.5 * static_cast<double>(cap_new_surface) / static_cast<double>(prepared.surface_voxels);
+  const NbvPlanner mild(cfg);
+  const PreparedDecision p2 = mild.prepare(here, observed, predicted, nullptr, true);
+  ASSERT_EQ(mild.decide(p2, {}).status, NbvDecision::Status::kChosen);
+  Claim most;
+  most.robot_id = 0;
+  for (const auto& c : p2.candidates) most.voxels.insert(most.voxels.end(), c.new_voxels.begin(), c.new_voxels.end());
+  std::sort(most.voxels.begin(), most.voxels.end(), [](const VoxelKey& a, const VoxelKey& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
+  most.voxels.erase(std::unique(most.voxels.begin(), most.voxels.end()), most.voxels.end());
+  ASSERT_GT(most.voxels.size(), 3u);
+  most.voxels.resize(most.voxels.size() - 3);
+  const NbvDecision crumbs = mild.decide(p2, {most});
+  EXPECT_EQ(crumbs.status, NbvDecision::Status::kNoGain);
+  EXPECT_NE(crumbs.describe().find("holding position"), std::string::npos) << crumbs.describe();
+}
+
+// refute_unseen: what a view taken was to see and the observation after it lacks is refuted;
+// the prediction loses it, so no view promises it again.
+TEST(NbvSelection, WhatAViewTakenDidNotShowIsRefuted) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
+  PointCloud observed;
+  for (const auto& p : predicted)
+    if (p.x() > 0.0f) observed.push_back(p);
+  NbvPlannerConfig cfg = smallPlannerConfig();
+  cfg.fallback = "none";
+  cfg.refute_unseen = true;
+  const NbvPlanner planner(cfg);
+  const Transform here = generateCandidateViews(predicted, cfg.candidates)[0].pose();
+  const NbvDecision first = planner.decide(planner.prepare(here, observed, predicted, nullptr), {});
+  ASSERT_EQ(first.status, NbvDecision::Status::kChosen);
+  const std::vector<VoxelKey>& looked = first.chosen().new_voxels;
+  // The capture there showed nothing of it (a phantom): all of it is refuted but what lies
+  // next to the observed half.
+  const auto unseen = std::make_shared<const VoxelKeySet>(planner.unseenAfterLooking(looked, observed));
+  EXPECT_GT(unseen->size(), looked.size() / 2);
+  EXPECT_LT(unseen->size(), looked.size());
+  // Had it shown all of it, nothing is refuted.
+  PointCloud seen = observed;
+  VoxelCloud grid(cfg.voxel_size);
+  for (const auto& k : looked) seen.push_back(grid.centreOf(k));
+  EXPECT_TRUE(planner.unseenAfterLooking(looked, seen).empty());
+  const PreparedDecision again = planner.prepare(here, observed, predicted, nullptr, false, unseen);
+  EXPECT_EQ(again.refuted, unseen);
+  std::size_t promised = 0;  // no view promises a refuted voxel again
+  for (const auto& c : again.candidates)
+    for (const auto& k : c.new_voxels) promised += unseen->count(k);
+  EXPECT_EQ(promised, 0u);
+  std::size_t before = 0;
+  for (const auto& c : planner.prepare(here, observed, predicted, nullptr).candidates)
+    for (const auto& k : c.new_voxels) before += unseen->count(k);
+  EXPECT_GT(before, unseen->size());  // without the refutation several views promised them
 }

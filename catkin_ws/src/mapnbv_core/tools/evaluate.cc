@@ -297,6 +297,9 @@ int main(int argc, char** argv) {
           check.remove("profile");
         }
         ConfigReader cr(check, where);
+        double tau = 0.5;
+        cr.get("tau", &tau);  // the novelty stop's, for this strategy
+        cr.checkRange("tau", tau, 0.0, 1.0);
         TeamStrategyConfig tc;
         tc.readStrategyKeys(cr);
         cr.rejectUnknownKeys();

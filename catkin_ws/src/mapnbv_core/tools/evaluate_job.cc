@@ -96,6 +96,10 @@ MissionConfig missionOf(const YAML::Node& job, const std::string& job_path) {
   // The strategy map: type, its own keys, and an optional predictor override.
   YAML::Node sn = YAML::Clone(job["strategy"]);
   sn.remove("profile");
+  if (sn["tau"]) {  // the novelty stop's tau for this strategy (checked when the experiment was read)
+    mc.stopping.tau = sn["tau"].as<double>();
+    sn.remove("tau");
+  }
   if (sn["predictor"]) {
     mc.strategy.predictor.type = sn["predictor"].as<std::string>();
     sn.remove("predictor");

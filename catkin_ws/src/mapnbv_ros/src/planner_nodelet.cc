@@ -78,8 +78,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.require("robot_id", &robot_id_);
       p.get("world_frame", &world_frame_);
       p.get("motion_mode", &motion_mode_);
-      p.get("tau", &stopping_.tau);
-      p.get("max_iterations", &stopping_.max_iterations);
+      stopping_.read(p);
       p.get("claim_timeout", &claim_timeout_);
       p.get("neighbour_timeout", &neighbour_timeout_);
       p.get("observation_timeout", &observation_timeout_);
@@ -115,8 +114,6 @@ class PlannerNodelet : public nodelet::Nodelet {
       p.rejectUnknownKeys();
       p.checkNonNegative("robot_id", robot_id_);
       p.checkOneOf("motion_mode", motion_mode_, {"teleport", "fly"});
-      p.checkRange("tau", stopping_.tau, 0.0, 1.0);
-      p.checkRange("max_iterations", stopping_.max_iterations, 1, 100000);
       p.checkPositive("claim_timeout", claim_timeout_);
       p.checkPositive("neighbour_timeout", neighbour_timeout_);
       p.checkPositive("observation_timeout", observation_timeout_);
@@ -366,7 +363,14 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (octomap_msg)
           occupancy = mapnbv::SceneOccupancy::fromBinary(std::string(octomap_msg->data.begin(), octomap_msg->data.end()),
                                                          octomap_msg->resolution);
-        prepared = planner_->prepare(pose, observed, predicted, occupancy.get(), claims_expected);
+        if (config_.refute_unseen && !looked_.empty()) {  // as the batch strategies (sequential_greedy.cc)
+          auto next = refuted_ ? std::make_shared<mapnbv::VoxelKeySet>(*refuted_) : std::make_shared<mapnbv::VoxelKeySet>();
+          const mapnbv::VoxelKeySet unseen = planner_->unseenAfterLooking(looked_, observed);
+          next->insert(unseen.begin(), unseen.end());
+          refuted_ = std::move(next);
+          looked_.clear();
+        }
+        prepared = planner_->prepare(pose, observed, predicted, occupancy.get(), claims_expected, refuted_);
       } catch (const mapnbv::InputError& e) {
         NODELET_ERROR("planner %d: cannot plan round %d: %s; holding position", robot_id_, static_cast<int>(round_),
                       e.what());
@@ -429,6 +433,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       publishMarkers(ok ? decision : mapnbv::NbvDecision{}, pose.translation(), round);
       l.lock();
       const bool chosen = ok && decision.status == mapnbv::NbvDecision::Status::kChosen;
+      if (config_.refute_unseen) looked_ = chosen ? decision.chosen().new_voxels : std::vector<mapnbv::VoxelKey>{};
       broadcastClaim(round, chosen ? &decision : nullptr);
       publishStatus(!ok ? "error"
                         : decision.status == mapnbv::NbvDecision::Status::kChosen      ? "chosen"
@@ -598,6 +603,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::string state_dir_;
   std::unique_ptr<RobotStateStore> store_;
   std::size_t points_before_ = 0;  // |S_{t-1}| for the novelty of the next round
+  // refute_unseen (worker thread only; a restart begins again with none refuted):
+  std::vector<mapnbv::VoxelKey> looked_;                 // what the last chosen view was to see
+  std::shared_ptr<const mapnbv::VoxelKeySet> refuted_;  // predicted voxels refuted by looking
   mapnbv_msgs::Claim last_claim_;
   std::uint32_t round_ = 0;
   double claim_wait_ms_ = 0.0;  // this round's wait for the lower IDs' claims

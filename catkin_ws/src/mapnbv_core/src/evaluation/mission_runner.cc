@@ -77,8 +77,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
                    "neighbour_observation_timeout", "prediction_timeout", "beacon_period", "resend_claims", "recapture_timeout",
                    "voxel_size_ratio",
                    "results_dir"});
-    r.get("tau", &mc.stopping.tau);
-    r.get("max_iterations", &mc.stopping.max_iterations);
+    mc.stopping.read(r);
     ConfigReader p = r.child("planner");
     mc.strategy.planner = NbvPlannerConfig::fromConfig(p);
     p.rejectUnknownKeys();

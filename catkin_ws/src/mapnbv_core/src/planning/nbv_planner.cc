@@ -27,6 +27,9 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   r.get("fallback", &c.fallback);
   r.get("fallback_min_gain", &c.fallback_min_gain);
   r.checkRange("fallback_min_gain", c.fallback_min_gain, 0.0, 1.0);
+  r.get("min_gain_ratio", &c.min_gain_ratio);
+  r.get("refute_unseen", &c.refute_unseen);
+  r.checkRange("min_gain_ratio", c.min_gain_ratio, 0.0, 1.0);
   r.checkOneOf("fallback", c.fallback, {"none", "far_side", "principal_symmetry", "mirror"});
   ConfigReader cand = r.child("candidates");
   c.candidates = CandidateViewConfig::fromConfig(cand);
@@ -54,7 +57,12 @@ std::string NbvDecision::describe() const {
     case Status::kChosen:
       s << "view " << index << " gain " << chosen().gain << "/" << max_gain << " distance " << chosen().distance << " m";
       break;
-    case Status::kNoGain: s << "no candidate view would see anything new"; break;
+    case Status::kNoGain:
+      if (max_gain > 0)
+        s << "no reachable view would see " << min_gain << " voxels of new surface: holding position";
+      else
+        s << "no candidate view would see anything new";
+      break;
     case Status::kNoFeasibleCandidate: s << "no candidate view with gain is reachable: holding position"; break;
   }
   s << " (" << candidates.size() << " candidates, " << paths_planned << " paths planned, " << planning_ms << " ms)";
@@ -81,12 +89,18 @@ Transform NbvPlanner::cameraPose(const CandidateView& v) const { return v.pose()
 
 std::vector<CandidateEvaluation> NbvPlanner::visibleUnobserved(const std::vector<CandidateView>& views,
                                                                const PointCloud& observed, const PointCloud& predicted_in,
-                                                               const SceneOccupancy* occupancy) const {
+                                                               const SceneOccupancy* occupancy,
+                                                               std::size_t* surface_voxels) const {
   const bool discard = occupancy && config_.discard_free_space_predictions;
   const PointCloud kept = discard ? notKnownFree(predicted_in, *occupancy) : PointCloud{};
   const PointCloud& predicted = discard ? kept : predicted_in;
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
+  if (surface_voxels) {
+    VoxelCloud surface = observed_voxels;
+    surface.insert(predicted);
+    *surface_voxels = surface.size();
+  }
   // Observed points occlude too: visibility runs on predicted + observed, gain counts predicted.
   PointCloud all = predicted;
   all.insert(all.end(), observed.begin(), observed.end());
@@ -173,18 +187,53 @@ NbvDecision NbvPlanner::decide(const Transform& current_pose, const PointCloud& 
   return decide(prepare(current_pose, observed, predicted, occupancy), lower_id_claims);
 }
 
+namespace {
+// `k` and its 26 neighbours: "within one voxel" for new surface and refutation.
+template <typename F>
+void forNeighbourhood(const VoxelKey& k, F&& f) {
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) f(VoxelKey(k + VoxelKey(dx, dy, dz)));
+}
+}  // namespace
+
+VoxelKeySet NbvPlanner::unseenAfterLooking(const std::vector<VoxelKey>& expected, const PointCloud& observed) const {
+  VoxelCloud observed_voxels(config_.voxel_size);
+  observed_voxels.insert(observed);
+  VoxelKeySet out;
+  for (const VoxelKey& k : expected) {
+    bool near = false;
+    forNeighbourhood(k, [&](const VoxelKey& n) { near = near || observed_voxels.containsKey(n); });
+    if (!near) out.insert(k);
+  }
+  return out;
+}
+
+PointCloud NbvPlanner::withoutRefuted(const PointCloud& predicted, const VoxelKeySet* refuted) const {
+  if (!refuted || refuted->empty()) return predicted;
+  const VoxelCloud grid(config_.voxel_size);
+  PointCloud out;
+  out.reserve(predicted.size());
+  for (const auto& q : predicted)
+    if (!refuted->count(grid.keyOf(q))) out.push_back(q);
+  return out;
+}
+
 PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointCloud& observed,
-                                     const PointCloud& predicted, const SceneOccupancy* occupancy,
-                                     bool claims_expected) const {
+                                     const PointCloud& predicted_in, const SceneOccupancy* occupancy,
+                                     bool claims_expected, std::shared_ptr<const VoxelKeySet> refuted) const {
   const auto t0 = std::chrono::steady_clock::now();
   NbvDecision claim_free;
+  const PointCloud predicted = withoutRefuted(predicted_in, refuted.get());
   PreparedDecision p = prepareCandidates(current_pose, observed, predicted, occupancy, &claim_free);
+  p.refuted = refuted;
   // Claims only take gain away: a claim-free decision that needs the fallback means every
   // decision of this round does.
   if (config_.fallback != "none" && !observed.empty() &&
       (claims_expected || !fallbackReason(claim_free, observed).empty()))
     p.fallback = std::make_shared<const PreparedDecision>(
-        prepareCandidates(current_pose, observed, fallbackPrediction(observed, current_pose), occupancy));
+        prepareCandidates(current_pose, observed,
+                          withoutRefuted(fallbackPrediction(observed, current_pose), refuted.get()), occupancy));
   p.prepare_ms = msSince(t0);
   return p;
 }
@@ -198,20 +247,36 @@ PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, co
   p.observed = observed;
   p.occupancy = occupancy;
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
-  p.candidates = visibleUnobserved(views, observed, predicted, occupancy);
+  p.candidates = visibleUnobserved(views, observed, predicted, occupancy,
+                                   config_.min_gain_ratio > 0.0 ? &p.surface_voxels : nullptr);
   for (const auto& q : predicted) p.predicted_box.extend(q.cast<double>());
   p.views_box.extend(current_pose.translation());
   for (const auto& v : views) p.views_box.extend(v.position);
+  NbvDecision d;
   if (config_.distance == "path" && occupancy) {  // the paths the selection will most likely need
     std::vector<PathQuery> paths(p.candidates.size());
-    NbvDecision d = select(p, {}, &paths);
-    if (claim_free) *claim_free = std::move(d);
+    d = select(p, {}, &paths);
     p.paths = std::move(paths);
   } else if (claim_free) {
-    *claim_free = select(p, {});
+    d = select(p, {});
   }
+  if (config_.min_gain_ratio > 0.0) {
+    auto near = std::make_shared<VoxelKeySet>();
+    VoxelCloud observed_voxels(config_.voxel_size);
+    observed_voxels.insert(observed);
+    observed_voxels.forEachKey(
+        [&](const VoxelKey& k) { forNeighbourhood(k, [&](const VoxelKey& n) { near->insert(n); }); });
+    p.near_observed = std::move(near);
+  }
+  if (claim_free) *claim_free = std::move(d);
   p.prepare_ms = msSince(t0);
   return p;
+}
+
+std::size_t NbvPlanner::newSurface(const CandidateEvaluation& c, const PreparedDecision& p) {
+  if (!p.near_observed) return c.gain;
+  return static_cast<std::size_t>(std::count_if(c.new_voxels.begin(), c.new_voxels.end(),
+                                                [&](const VoxelKey& k) { return p.near_observed->count(k) == 0; }));
 }
 
 std::string NbvPlanner::fallbackReason(const NbvDecision& d, const PointCloud& observed) const {
@@ -223,6 +288,10 @@ std::string NbvPlanner::fallbackReason(const NbvDecision& d, const PointCloud& o
                                                     : "no candidate view with gain was reachable";
 }
 
+std::size_t NbvPlanner::minGain(const PreparedDecision& p) const {
+  return static_cast<std::size_t>(std::ceil(config_.min_gain_ratio * static_cast<double>(p.surface_voxels)));
+}
+
 PointCloud NbvPlanner::fallbackPrediction(const PointCloud& observed, const Transform& pose) const {
   return fallback_ ? fallback_->predict(observed) : farSide(observed, pose.translation());
 }
@@ -232,22 +301,32 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
   const PointCloud& observed = prepared.observed;
   NbvDecision d = select(prepared, lower_id_claims);
   double prepare_ms = prepared.prepare_ms;
+  const PreparedDecision* worth = &prepared;  // what the decision was made on
   const std::string why = fallbackReason(d, observed);
+  PreparedDecision late;
   if (!why.empty() && config_.fallback != "none" && !observed.empty()) {
     // Prepared before the claims where they were expected; otherwise here, after them.
-    PreparedDecision late;
     const PreparedDecision* again = prepared.fallback.get();
     if (!again) {
-      late = prepareCandidates(prepared.pose, observed, fallbackPrediction(observed, prepared.pose), prepared.occupancy);
+      late = prepareCandidates(prepared.pose, observed,
+                               withoutRefuted(fallbackPrediction(observed, prepared.pose), prepared.refuted.get()),
+                               prepared.occupancy);
       again = &late;
     }
     NbvDecision f = select(*again, lower_id_claims);
     if (f.status == NbvDecision::Status::kChosen && f.max_gain > d.max_gain) {
+      worth = again;
       f.fallback = why + std::string(" on the prediction; planned on ") + config_.fallback + " of the observation";
       f.paths_planned += d.paths_planned;
       f.path_timeouts += d.path_timeouts;
       d = std::move(f);
     }
+  }
+  // Not worth a flight (min_gain_ratio): hold this round.
+  d.min_gain = minGain(prepared);
+  if (d.status == NbvDecision::Status::kChosen && d.min_gain > 0 && newSurface(d.chosen(), *worth) < d.min_gain) {
+    d.status = NbvDecision::Status::kNoGain;
+    d.index = -1;
   }
   d.select_ms = msSince(t0);
   d.prepare_ms = prepare_ms;

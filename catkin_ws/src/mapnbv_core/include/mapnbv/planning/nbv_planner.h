@@ -23,6 +23,16 @@
 //    robot, facing it (for a compact object seen from one side this is its back; the footprint
 //    symmetries would mirror a one-sided patch about its own centre, and put views inside it);
 //    principal_symmetry and mirror: the predictors of those names.
+//  - what is worth a flight (min_gain_ratio > 0): new surface, the gain voxels more than one
+//    voxel from any observed one (a predicted point a fraction of a voxel off the observed
+//    surface falls in the next voxel and would count as gain forever), against the predicted
+//    surface (the voxels of the prediction, free-space refuted, and of the observation). When
+//    the chosen view would see less than min_gain_ratio x that much new surface, the robot
+//    holds this round instead of flying for crumbs (it captures in place, adds nothing, and the
+//    novelty stop ends its mission once its subgraph's cloud stops growing). 0: every gain
+//    counts (the paper). Predicted surface that no view can show (below the ground, inside the
+//    object) would keep its gain forever: refute_unseen drops what a view taken was to see and
+//    did not.
 // A decision comes in two parts, so that a team's rounds scale: prepare() (candidate views and
 // the voxels each would see that the robot has not observed: the costly visibility; and the
 // paths the selection would plan if no claims came) needs only the robot's own fused state and
@@ -36,6 +46,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "mapnbv/common/config_reader.h"
@@ -48,6 +59,8 @@
 #include "mapnbv/sensing/camera_model.h"
 
 namespace mapnbv {
+
+using VoxelKeySet = std::unordered_set<VoxelKey, VoxelKeyHash>;
 
 // What a robot broadcasts to its subgraph after deciding (paper line 11).
 struct Claim {
@@ -73,9 +86,14 @@ struct NbvPlannerConfig {
   bool discard_free_space_predictions = true;
   std::string fallback = "far_side";            // none | far_side | principal_symmetry | mirror
   double fallback_min_gain = 0.01;              // x observed voxels: a smaller best gain is no gain
+  double min_gain_ratio = 0.0;                  // x predicted surface voxels: less is not worth a flight
+  // Predicted voxels that a view the robot took was to see, and that its observation does not
+  // hold within one voxel after the capture, are refuted by looking (as known-free space
+  // refutes): the caller keeps them (unseenAfterLooking) and passes them to prepare().
+  bool refute_unseen = false;
 
   // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads,
-  // discard_free_space_predictions, fallback, fallback_min_gain and the sub-maps
+  // discard_free_space_predictions, fallback, fallback_min_gain, min_gain_ratio, refute_unseen and the sub-maps
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
 };
@@ -103,6 +121,7 @@ struct NbvDecision {
   double prepare_ms = 0.0;  // of planning_ms: before the claims (visibility of every candidate)
   double select_ms = 0.0;   // of planning_ms: after the claims (what a round waits for in ID order)
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
+  std::size_t min_gain = 0;  // min_gain_ratio > 0: the new surface worth a flight (voxels)
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }
   std::string describe() const;
@@ -121,6 +140,11 @@ struct PreparedDecision {
   PointCloud observed;                          // for the fallback
   const SceneOccupancy* occupancy = nullptr;    // not owned: must outlive decide()
   std::vector<CandidateEvaluation> candidates;  // new_voxels: visible and unobserved, claims not yet removed
+  // min_gain_ratio > 0 only: the voxels of the prediction (free-space refuted) and the
+  // observation, and the observed voxels with their 26 neighbours (NbvPlanner::newSurface).
+  std::size_t surface_voxels = 0;
+  std::shared_ptr<const VoxelKeySet> near_observed;
+  std::shared_ptr<const VoxelKeySet> refuted;  // predicted voxels refuted by looking (may be null)
   Eigen::AlignedBox3d predicted_box;            // the path planner's bounds
   Eigen::AlignedBox3d views_box;                // the start and every candidate view: in bounds too
   // Paths to the candidates that the selection without claims plans (distance: path), planned
@@ -144,8 +168,11 @@ class NbvPlanner {
   // The same decision in its two parts (see the top of this file). `claims_expected`: lower IDs
   // will claim this round, so the fallback is prepared too (it changes no decision, only when
   // the work is done).
+  // `refuted`: predicted voxels refuted by looking (refute_unseen); the prediction and the
+  // fallback lose their points there.
   PreparedDecision prepare(const Transform& current_pose, const PointCloud& observed, const PointCloud& predicted,
-                           const SceneOccupancy* occupancy, bool claims_expected = false) const;
+                           const SceneOccupancy* occupancy, bool claims_expected = false,
+                           std::shared_ptr<const VoxelKeySet> refuted = nullptr) const;
   NbvDecision decide(const PreparedDecision& prepared, const std::vector<Claim>& lower_id_claims) const;
 
   // The gain part alone (also used by the centralized strategies). With `occupancy`, predicted
@@ -153,6 +180,11 @@ class NbvPlanner {
   std::vector<CandidateEvaluation> evaluateGains(const std::vector<CandidateView>& views, const PointCloud& observed,
                                                  const PointCloud& predicted, const std::vector<Claim>& claims,
                                                  const SceneOccupancy* occupancy = nullptr) const;
+  // Of the voxels a view was to see (its claim), those that `observed` (after its capture)
+  // holds nowhere within one voxel: refuted by looking (refute_unseen).
+  VoxelKeySet unseenAfterLooking(const std::vector<VoxelKey>& expected, const PointCloud& observed) const;
+  // What of `c`'s gain is new surface (not next to an observed voxel); its gain without the set.
+  static std::size_t newSurface(const CandidateEvaluation& c, const PreparedDecision& p);
   const NbvPlannerConfig& config() const { return config_; }
   Transform cameraPose(const CandidateView& v) const;
 
@@ -168,9 +200,14 @@ class NbvPlanner {
   // Why `d` (made on the prediction) calls for the fallback; empty: it does not.
   std::string fallbackReason(const NbvDecision& d, const PointCloud& observed) const;
   PointCloud fallbackPrediction(const PointCloud& observed, const Transform& pose) const;
-  // Visible predicted voxels of each view that `observed` does not hold (sorted keys).
+  // Visible predicted voxels of each view that `observed` does not hold (sorted keys); with
+  // `surface_voxels`, the voxels of the (free-space refuted) prediction and the observation.
   std::vector<CandidateEvaluation> visibleUnobserved(const std::vector<CandidateView>& views, const PointCloud& observed,
-                                                     const PointCloud& predicted, const SceneOccupancy* occupancy) const;
+                                                     const PointCloud& predicted, const SceneOccupancy* occupancy,
+                                                     std::size_t* surface_voxels = nullptr) const;
+  PointCloud withoutRefuted(const PointCloud& predicted, const VoxelKeySet* refuted) const;
+  // min_gain_ratio x the prepared prediction's surface voxels (0: the ratio is off).
+  std::size_t minGain(const PreparedDecision& p) const;
 
   NbvPlannerConfig config_;
   std::unique_ptr<Predictor> fallback_;

@@ -14,7 +14,7 @@
 //                        seen, later robots keep d_min from the poses chosen this round
 //   oracle               map_nbv with the ground truth as the prediction (upper bound; evaluation)
 //   random               a random reachable candidate view (lower bound)
-// All strategies use the same stopping rule, applied by the caller per robot.
+// All strategies use the same stopping rule (novelty.h), applied by the caller per robot.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -45,7 +45,8 @@ struct TeamStrategyConfig {
   std::uint64_t seed = 1;                // random strategy
 
   // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
-  // candidates sub-map replacing the planner's: candidate_views.h). The planner and predictor
+  // candidates sub-map replacing the planner's: candidate_views.h), min_gain_ratio and
+  // refute_unseen (replacing the planner's). The planner and predictor
   // come from their own YAML files (read them first); the caller rejects unknown keys.
   void readStrategyKeys(ConfigReader& reader);
 };

@@ -4,6 +4,7 @@
 // who shares observations, where the prediction comes from, and whether claims are counted.
 #include <algorithm>
 #include <chrono>
+#include <map>
 
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/registry.h"
@@ -34,7 +35,8 @@ class SequentialGreedyStrategy : public TeamStrategy {
       if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
       if (predictOncePerGroup()) shared_prediction = predicted;
       const bool claims_expected = i > 0;  // the lower IDs of the group claim before this robot selects
-      prepared.push_back(planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy(), claims_expected));
+      prepared.push_back(
+          planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy(), claims_expected, refuted(r.id, observed)));
       predictions.push_back(predicted);
       slowest_prepare = std::max(slowest_prepare, prepared.back().prepare_ms);
     }
@@ -45,6 +47,7 @@ class SequentialGreedyStrategy : public TeamStrategy {
       const NbvDecision d = planner_.decide(prepared[i], claims);
       RobotPlan p = planFromDecision(r.id, d);
       p.prediction = predictions[i];
+      if (config_.planner.refute_unseen) looked_[r.id] = p.chosen() ? d.chosen().new_voxels : std::vector<VoxelKey>{};
       if (p.chosen() && in.robots.size() > 1) {
         const CandidateEvaluation& e = d.chosen();
         Claim c;
@@ -67,6 +70,24 @@ class SequentialGreedyStrategy : public TeamStrategy {
     return predictor_->predict(observed);
   }
   virtual bool predictOncePerGroup() const { return false; }
+
+  // refute_unseen: what the robot's last view was to see and its observation now lacks joins
+  // what it refuted before (the ROS planner keeps the same per robot).
+  std::shared_ptr<const VoxelKeySet> refuted(int robot, const PointCloud& observed) {
+    if (!config_.planner.refute_unseen) return nullptr;
+    auto& known = refuted_[robot];
+    auto it = looked_.find(robot);
+    if (it != looked_.end() && !it->second.empty()) {
+      auto next = known ? std::make_shared<VoxelKeySet>(*known) : std::make_shared<VoxelKeySet>();
+      const VoxelKeySet unseen = planner_.unseenAfterLooking(it->second, observed);
+      next->insert(unseen.begin(), unseen.end());
+      known = std::move(next);
+      it->second.clear();
+    }
+    return known;
+  }
+  std::map<int, std::vector<VoxelKey>> looked_;                 // the last chosen view's new voxels
+  std::map<int, std::shared_ptr<const VoxelKeySet>> refuted_;  // refuted by looking, per robot
 
   NbvPlanner planner_;
   mutable std::unique_ptr<Predictor> predictor_;

@@ -16,6 +16,10 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
     planner.candidates = CandidateViewConfig::fromConfig(v);
     v.rejectUnknownKeys();
   }
+  // The planner's worth-a-flight keys, for experiments that compare them (nbv_planner.h).
+  r.get("min_gain_ratio", &planner.min_gain_ratio);
+  r.checkRange("min_gain_ratio", planner.min_gain_ratio, 0.0, 1.0);
+  r.get("refute_unseen", &planner.refute_unseen);
   const auto known = TeamStrategy::types();
   r.checkOneOf("type", type, known);
 }
