@@ -23,11 +23,24 @@ planner:
                           # flight: hold (the novelty stop follows); 0: any gain (paper)
   refute_unseen: false    # predicted voxels a view taken was to see and did not are dropped (nbv_planner.h)
   candidates:
-    type: paper           # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff (candidate_views.h)
+    # pitched_cap: the paper's three rings pitched to face the predicted centre, plus a cap (a ring
+    # above the object looking down, and one view straight above), which sees roofs and decks the
+    # rings never do. Chosen on the development objects (results/benchmark_stop, pc_tau95: coverage
+    # at 1% 0.903 against 0.874 for frontier's pitched view sphere at 2 robots, no more distance;
+    # results/benchmark_view_spaces: 0.938 against 0.911 for the paper's rings). Profile paper:
+    # the paper's yaw-only rings.
+    type: pitched_cap     # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff (candidate_views.h)
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
-    extent_percentile: 0.98   # centre, d_max and z range from this quantile of the prediction (1: the paper's max)
+    cap_height_of_d_max: 0.6  # the cap ring this x d_max above the predicted top, radius 0.6 d_max
+    cap_radius_of_d_max: 0.6
+    cap_step_deg: 60.0
+    extent_percentile: 1.0    # centre, d_max and z range from this quantile of the prediction (1: the max, as measured)
     min_views_per_robot: 3    # at least this many ring views per team member (teams above 12: a finer azimuth step)
+    ground_height: 0.0        # views lower than ground_height + min_height are dropped (the scene's ground)
+    min_height: 0.5
+    safety_distance: 1.0      # m: views closer to a predicted point are dropped
+    obstacle_clearance: 1.0   # m: views closer to an occupied OctoMap cell are dropped
   visibility:
     type: hpr             # hpr (Katz et al. 2007) | zbuffer
     hpr_radius_exponent: 1.5

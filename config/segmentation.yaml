@@ -9,3 +9,4 @@ box_max: [1.0e9, 1.0e9, 1.0e9]
 scene_stride: 4         # every 4th pixel (u and v) becomes an OctoMap ray
 free_stride: 16         # no-return pixels: every 16th becomes a free-space ray
 tf_timeout: 2.0         # wall seconds to wait for the camera's tf
+tf_cache_time: 120.0    # s of tf history kept (sim time runs faster than wall: tf2's 10 s drops late frames' poses)

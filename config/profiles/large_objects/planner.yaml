@@ -16,6 +16,10 @@ planner:
     standoff_of_d_max: 0.6    # small objects: as ellipse_cap
     standoff_of_range: 0.5    # large ones: at most half the camera's range from the footprint
     overlap: 0.3
+    extent_percentile: 0.98   # as config/benchmark_scale.yaml measured this profile: the 98th
+    min_height: -1.0e9        # percentile of the prediction, and no ground, proximity or obstacle
+    safety_distance: 0.0      # checks on the views (the default view space has them)
+    obstacle_clearance: 0.0
   visibility:
     type: zbuffer
   path_planner:

@@ -47,10 +47,12 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
       params.get("world_frame", &world_frame_);
       params.get("mask_is_target", &mask_is_target_);
       params.get("tf_timeout", &tf_timeout_);
+      params.get("tf_cache_time", &tf_cache_time_);
       params.get("state_dir", &state_dir_);
       config_ = mapnbv::SegmentationConfig::fromConfig(params);  // rejects unknown keys
       params.checkNonNegative("robot_id", robot_id_);
       params.checkPositive("tf_timeout", tf_timeout_);
+      params.checkPositive("tf_cache_time", tf_cache_time_);
     } catch (const mapnbv::InputError& e) {
       NODELET_FATAL("depth segmentation: %s", e.what());
       throw;
@@ -72,7 +74,9 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
         throw;
       }
     }
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    // A frame can reach this callback after simulated time has run on by more than tf2's default
+    // 10 s (robots flying while this manager's threads are busy): its pose must still be held.
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(tf_cache_time_));
     tf_listener_ = std::make_unique<TfListener>(*tf_buffer_, nh);  // keeps up with the simulator's steps
     observation_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation", 10, true);
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("segmented_cloud", 2);
@@ -168,6 +172,7 @@ class DepthSegmentationNodelet : public nodelet::Nodelet {
   std::string world_frame_ = "world";
   bool mask_is_target_ = false;
   double tf_timeout_ = 2.0;
+  double tf_cache_time_ = 120.0;  // s of stamps (simulated time in simulation) the tf buffer holds
   mapnbv::SegmentationConfig config_;
   std::uint64_t sequence_ = 0;
   std::string state_dir_;

@@ -46,7 +46,7 @@ MissionConfig MissionConfig::fromConfigDir(const std::string& scene_yaml, const 
   mc.sim = SimulatorConfig::fromFile(scene_yaml);
   {
     ConfigReader r = ConfigReader::fromFile(config_dir + "/segmentation.yaml", overlay("segmentation.yaml"));
-    ignoreKeys(r, {"world_frame", "mask_is_target", "tf_timeout"});
+    ignoreKeys(r, {"world_frame", "mask_is_target", "tf_timeout", "tf_cache_time"});  // the ROS node's
     mc.segmentation = SegmentationConfig::fromConfig(r);
   }
   {
