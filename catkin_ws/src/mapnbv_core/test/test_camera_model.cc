@@ -53,3 +53,17 @@ TEST(Transforms, YawFacingAndPitch) {
   EXPECT_NEAR(wrapAngle(3 * M_PI), M_PI, 1e-9);
   EXPECT_NEAR(wrapAngle(-0.5), -0.5, 1e-12);
 }
+
+// A view straight down (the cap's top view) keeps its heading through a pose message: its x
+// axis is vertical, and taking yaw from it gave rounding noise (the simulator then turned the
+// image about the view axis and saw other points than the batch runner).
+TEST(Transforms, YawOfAViewStraightDown) {
+  for (const double yaw : {0.0, 0.7, -2.1, 3.0}) {
+    for (const double pitch : {M_PI / 2, -M_PI / 2, M_PI / 2 - 1e-7}) {
+      Transform t = poseFromXYZYaw(Eigen::Vector3d(1, 2, 3), yaw, pitch);
+      // As a geometry_msgs quaternion carries it: through a normalized quaternion.
+      t.linear() = Eigen::Quaterniond(t.linear()).normalized().toRotationMatrix();
+      EXPECT_NEAR(wrapAngle(yawOf(t) - yaw), 0.0, 1e-6) << "yaw " << yaw << ", pitch " << pitch;
+    }
+  }
+}

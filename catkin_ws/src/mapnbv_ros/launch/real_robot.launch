@@ -20,6 +20,11 @@
   <arg name="odometry_topic" default="/odometry"/>                  <!-- nav_msgs/Odometry, world frame -->
   <arg name="flight_path_topic" default="flight/path"/>              <!-- to the flight stack -->
   <arg name="flight_goal_topic" default="flight/goal"/>
+  <!-- true: the camera is on a pitch gimbal that follows flight/gimbal_pitch, with the gimbal in
+       the camera's tf chain: the planner may plan pitched views (the default pitched_cap).
+       false: a fixed camera along the body's x axis, so only yaw-only views can be flown: the
+       planner plans on the paper's rings (candidates type paper), whatever the profile says. -->
+  <arg name="gimbal" default="false"/>
   <include file="$(dirname)/robot.launch">
     <arg name="id" value="$(arg id)"/>
     <arg name="object_size" value="$(arg object_size)"/>
@@ -33,6 +38,8 @@
     <arg name="roster" value="$(arg roster)"/>
     <arg name="create_team_key" value="$(arg create_team_key)"/>
   </include>
+  <!-- After the include: overrides the planner.yaml (and profile) loaded there. -->
+  <param unless="$(arg gimbal)" name="robot_$(arg id)/planner/planner/candidates/type" value="paper"/>
   <group ns="robot_$(arg id)">
     <node pkg="nodelet" type="nodelet" name="robot_interface" args="load mapnbv_ros/RobotInterface manager" output="screen">
       <rosparam command="load" file="$(arg config_dir)/robot_interface.yaml"/>

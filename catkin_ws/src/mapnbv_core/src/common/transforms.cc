@@ -25,7 +25,11 @@ Transform poseFromXYZYaw(const Eigen::Vector3d& position, double yaw, double pit
 
 double yawOf(const Transform& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
-  return std::atan2(x.y(), x.x());
+  if (x.head<2>().norm() > 1e-6) return std::atan2(x.y(), x.x());
+  // x is (nearly) vertical: a view straight down or up, whose heading the x axis has lost to
+  // rounding. Yaw-then-pitch keeps the y axis level at (-sin yaw, cos yaw, 0).
+  const Eigen::Vector3d y = pose.linear().col(1);
+  return std::atan2(-y.x(), y.y());
 }
 
 double yawFacing(const Eigen::Vector3d& from, const Eigen::Vector3d& target) {

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mapnbv/common/errors.h"
+#include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/point_cloud_io.h"
 
 namespace mapnbv {
@@ -18,10 +19,6 @@ std::ofstream openCsv(const std::string& path, const char* header) {
   if (!f) throw InputError(path, "cannot write the mission trace here");
   f << std::setprecision(9) << header << "\n";
   return f;
-}
-double yawOf(const Transform& T) {
-  const Eigen::Vector3d x = T.linear().col(0);
-  return std::atan2(x.y(), x.x());
 }
 }  // namespace
 

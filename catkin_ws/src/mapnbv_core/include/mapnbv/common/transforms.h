@@ -11,7 +11,7 @@ Eigen::Matrix3d opticalToBodyRotation();
 // Body pose from position, yaw and (camera) pitch; pitch > 0 looks down.
 Transform poseFromXYZYaw(const Eigen::Vector3d& position, double yaw, double pitch = 0.0);
 
-// Yaw of the body x axis in the world xy plane.
+// Yaw of the body x axis in the world xy plane (of the y axis, for a view straight down or up).
 double yawOf(const Transform& pose);
 
 // Yaw that makes a body at `from` face `target` (horizontally).
