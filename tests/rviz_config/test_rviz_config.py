@@ -47,6 +47,12 @@ def colour_key(c):
     return (round(c.r, 3), round(c.g, 3), round(c.b, 3))
 
 
+def fine_key(c):
+    """A colour to 1e-6: neighbouring gains of a round with large gains differ by less than the
+    3 decimals of colour_key in a channel, and rounding there can even invert their order."""
+    return (round(c.r, 6), round(c.g, 6), round(c.b, 6))
+
+
 def hex_key(h):
     h = h.lstrip("#")
     return tuple(round(int(h[i:i + 2], 16) / 255.0, 3) for i in (0, 2, 4))
@@ -159,14 +165,15 @@ class RvizConfig(unittest.TestCase):
                 by_gain = {}
                 for k, m in arrows.items():
                     if colour_key(m.color) != grey:
-                        by_gain.setdefault(gains[k], set()).add(colour_key(m.color))
+                        by_gain.setdefault(gains[k], set()).add(fine_key(m.color))
                 for g, cs in by_gain.items():
                     self.assertEqual(len(cs), 1, "gain %d has several colours %s" % (g, cs))
                 ordered = sorted(by_gain)
                 colours = [next(iter(by_gain[g])) for g in ordered]
                 self.assertEqual(len(set(colours)), len(colours), "different gains share a colour: %s" % by_gain)
-                lum = [sum(c) for c in colours]
-                self.assertEqual(lum, sorted(lum), "colour is not monotonic in gain: %s" % by_gain)
+                lum = [sum(c) for c in colours]  # viridis: R+G+B rises at every stop
+                self.assertTrue(all(b > a - 1e-5 for a, b in zip(lum, lum[1:])),  # float32 colours
+                                "colour is not monotonic in gain: %s" % by_gain)
                 several_gains |= len(ordered) >= 2
                 chosen = [m for m in a.markers if m.ns == "chosen"]
                 if chosen:
