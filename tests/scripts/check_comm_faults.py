@@ -139,7 +139,11 @@ class CommFaultsCheck(unittest.TestCase):
             for i in others:
                 self.assertTrue([t for t in heard[i] if t > t1], "robot %d never heard robot %d again" % (i, silent))
                 self.assertFalse([t for t in heard[i] if t0 + 1.0 < t < t1], "robot %d heard silent robot %d" % (i, silent))
-            after = [s for i in others for s in decided[i] if s.round > ended[i] + 1]
+            # Only rounds decided while the silent robot still plans: one that ended its mission
+            # alone during the silence (its novelty stop) is no member any more.
+            silent_stop = min([t for t, s in statuses[silent] if s.status == "stopped"] or [float("inf")])
+            after = [s for i in others for t, s in statuses[i]
+                     if s.status != "stopped" and s.round > ended[i] + 1 and t < silent_stop]
             if after:
                 self.assertTrue(any(silent in s.subgraph for s in after), "robot %d did not rejoin after the silence: %s"
                                 % (silent, summary))
