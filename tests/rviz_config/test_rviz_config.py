@@ -43,14 +43,10 @@ BAD_LINE = re.compile(r"ERROR|Could not load|could not be loaded|does not exist|
 ARROW, LINE_STRIP, LINE_LIST, DELETEALL = 0, 4, 5, 3
 
 
-def colour_key(c):
-    return (round(c.r, 3), round(c.g, 3), round(c.b, 3))
-
-
-def fine_key(c):
-    """A colour to 1e-6: neighbouring gains of a round with large gains differ by less than the
-    3 decimals of colour_key in a channel, and rounding there can even invert their order."""
-    return (round(c.r, 6), round(c.g, 6), round(c.b, 6))
+def colour_key(c, places=3):
+    """Palette colours to 3 decimals; gain colours need 6: neighbouring gains of a round with
+    large gains differ by less than 3 decimals in a channel, and rounding can invert their order."""
+    return (round(c.r, places), round(c.g, places), round(c.b, places))
 
 
 def hex_key(h):
@@ -165,7 +161,7 @@ class RvizConfig(unittest.TestCase):
                 by_gain = {}
                 for k, m in arrows.items():
                     if colour_key(m.color) != grey:
-                        by_gain.setdefault(gains[k], set()).add(fine_key(m.color))
+                        by_gain.setdefault(gains[k], set()).add(colour_key(m.color, places=6))
                 for g, cs in by_gain.items():
                     self.assertEqual(len(cs), 1, "gain %d has several colours %s" % (g, cs))
                 ordered = sorted(by_gain)
