@@ -130,8 +130,14 @@ class CommFaultsCheck(unittest.TestCase):
             dropped = [s for i in others for s in inside[i] if silent not in s.subgraph]
             self.assertTrue(dropped, "no other robot dropped robot %d from its subgraph during the silence: %s"
                             % (silent, summary))
-            for s in dropped:  # the others still plan together
-                self.assertEqual(sorted(s.subgraph), others, "robot %d lost its other neighbours: %s" % (s.robot_id, summary))
+            # The others still plan together: each plans a round with the other in the silence. Not
+            # every round: over this radio a member whose decision comes later than claim_timeout
+            # (its neighbour observations lost and repaired first) is left out until it claims again.
+            # (A robot that ended its mission inside the silence counts as done there, as for the relay.)
+            for i in others:
+                ended_inside = any(s.status == "stopped" and s.round <= ended[i] + 1 for _, s in statuses[i])
+                self.assertTrue(ended_inside or any(sorted(s.subgraph) == others for s in inside[i]),
+                                "robot %d never planned with %s during the silence: %s" % (i, others, summary))
             before = [s for i in others for s in decided[i] if s.round <= began[i]]
             self.assertTrue(any(silent in s.subgraph for s in before), "robot %d was never in a subgraph before the "
                             "silence: %s" % (silent, summary))

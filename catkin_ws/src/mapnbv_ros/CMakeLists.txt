@@ -20,7 +20,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Thin ROS layer: parameter mapping, message conversions, the simulator front end, rviz markers.
 add_library(mapnbv_ros src/ros_params.cc src/conversions.cc src/simulator_ros.cc src/visualization.cc
-  src/robot_state_store.cc src/tf_listener.cc src/planner_messages.cc)
+  src/robot_state_store.cc src/tf_listener.cc src/planner_messages.cc src/callback_thread.cc)
 target_link_libraries(mapnbv_ros ${catkin_LIBRARIES} yaml-cpp)
 add_dependencies(mapnbv_ros ${catkin_EXPORTED_TARGETS})
 

@@ -28,7 +28,6 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include <ros/callback_queue.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -39,6 +38,7 @@
 #include <thread>
 
 #include "mapnbv/mapping/observation_fusion.h"
+#include "mapnbv_ros/callback_thread.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/robot_state_store.h"
 #include "mapnbv_ros/ros_params.h"
@@ -53,7 +53,7 @@ class FusionNodelet : public nodelet::Nodelet {
     running_ = false;
     neighbour_sub_.shutdown();
     accepted_cv_.notify_all();
-    if (inbox_thread_.joinable()) inbox_thread_.join();
+    inbox_callbacks_.reset();
     if (fusion_thread_.joinable()) fusion_thread_.join();
   }
 
@@ -119,13 +119,9 @@ class FusionNodelet : public nodelet::Nodelet {
     share_pub_ = nh.advertise<mapnbv_msgs::Observation>("observation_out", 10, true);
     own_sub_ = nh.subscribe<mapnbv_msgs::Observation>("observation", 10,
                                                       [this](const mapnbv_msgs::Observation::ConstPtr& m) { onObservation(m, true); });
-    inbox_nh_ = nh;
-    inbox_nh_.setCallbackQueue(&inbox_queue_);
-    neighbour_sub_ = inbox_nh_.subscribe<mapnbv_msgs::Observation>(
+    inbox_callbacks_ = std::make_unique<CallbackThread>(nh, true, 0.05);
+    neighbour_sub_ = inbox_callbacks_->nodeHandle().subscribe<mapnbv_msgs::Observation>(
         "neighbour_observations", 50, [this](const mapnbv_msgs::Observation::ConstPtr& m) { onNeighbourObservation(m); });
-    inbox_thread_ = std::thread([this] {
-      while (running_ && inbox_nh_.ok()) inbox_queue_.callAvailable(ros::WallDuration(0.05));
-    });
     fusion_thread_ = std::thread([this] { fuseAccepted(); });
     if (digest_period_ > 0.0) {
       digest_pub_ = nh.advertise<mapnbv_msgs::ObservationDigest>("digest_out", 10);
@@ -386,12 +382,12 @@ class FusionNodelet : public nodelet::Nodelet {
   std::unique_ptr<TeamInbox> inbox_;
   mapnbv_msgs::FusionStatus last_status_;
   ros::Publisher cloud_pub_, octomap_pub_, status_pub_, share_pub_, occupied_pub_;
+  // Neighbour observations arrive on a thread of their own (callback_thread.h); the accepted
+  // ones await fusion on another.
+  std::unique_ptr<CallbackThread> inbox_callbacks_;
   ros::Subscriber own_sub_, neighbour_sub_;
   std::mutex mutex_;
-  // The inbox thread's queue (neighbour observations) and the accepted ones awaiting fusion.
-  ros::NodeHandle inbox_nh_;
-  ros::CallbackQueue inbox_queue_;
-  std::thread inbox_thread_, fusion_thread_;
+  std::thread fusion_thread_;
   std::atomic<bool> running_{true};
   std::mutex accepted_mutex_;
   std::condition_variable accepted_cv_;

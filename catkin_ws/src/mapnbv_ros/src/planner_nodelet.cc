@@ -12,12 +12,14 @@
 // it claims again: a peer that stopped deciding costs one claim_timeout, not one per round.
 //
 // Subscribes fusion_status, fused_cloud, octomap, predicted_cloud, state, inbox/claims,
-// inbox/beacons. With ~resend_claims the latest claim goes out again with every beacon (lossy
-// links). A capture that is taken but never fused (lost while this robot's nodes were down)
-// is asked for again after ~recapture_timeout. With ~state_dir the round, the novelty baseline
-// and the stop are kept on disk (planner_state.yaml) and a restarted planner resumes there. Publishes goal_view (teleport) or goal_path (fly), capture, outbox/claims,
-// outbox/beacons, planner_status, and visualization (latched MarkerArray of each round's
-// candidates, chosen view and path, for rviz; ~visualization/enabled, ~visualization/arrow_length).
+// inbox/beacons (these two, and the beacon timer, on a thread of their own). With
+// ~resend_claims the latest claim goes out again with every beacon (lossy links). A capture
+// that is taken but never fused (lost while this robot's nodes were down) is asked for again
+// after ~recapture_timeout. With ~state_dir the round, the novelty baseline and the stop are
+// kept on disk (planner_state.yaml) and a restarted planner resumes there. Publishes goal_view
+// (teleport) or goal_path (fly), capture, outbox/claims, outbox/beacons, planner_status, and
+// visualization (latched MarkerArray of each round's candidates, chosen view and path, for
+// rviz; ~visualization/enabled, ~visualization/arrow_length).
 #include <geometry_msgs/PoseStamped.h>
 #include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/Claim.h>
@@ -48,6 +50,7 @@
 #include "mapnbv/planning/communication_graph.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/novelty.h"
+#include "mapnbv_ros/callback_thread.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/planner_messages.h"
 #include "mapnbv_ros/robot_state_store.h"
@@ -62,6 +65,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   ~PlannerNodelet() override {
     running_ = false;
     cv_.notify_all();
+    beacon_timer_.stop();
+    for (auto& s : comm_subs_) s.shutdown();
+    comm_.reset();
     if (worker_.joinable()) worker_.join();
   }
 
@@ -156,7 +162,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     subs_.push_back(nh.subscribe<mapnbv_msgs::RobotState>("state", 10, [this](const mapnbv_msgs::RobotState::ConstPtr& m) {
       update([&] { state_ = *m; have_state_ = true; });
     }));
-    subs_.push_back(nh.subscribe<mapnbv_msgs::Claim>("inbox/claims", 50, [this](const mapnbv_msgs::Claim::ConstPtr& m) {
+    // Beacons and claims, in and out, on a thread of their own: presence must not wait for the
+    // sibling nodelets' callbacks (callback_thread.h).
+    comm_ = std::make_unique<CallbackThread>(nh);
+    ros::NodeHandle& comm = comm_->nodeHandle();
+    comm_subs_.push_back(comm.subscribe<mapnbv_msgs::Claim>("inbox/claims", 50, [this](const mapnbv_msgs::Claim::ConstPtr& m) {
       const int k = static_cast<int>(m->robot_id);
       if (k == robot_id_ || !inbox_->accept(*m, m->robot_id, "claims")) return;
       // Only each member's newest round is ever used (newestClaim): one claim per peer is kept.
@@ -166,11 +176,11 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (absent_.erase(k)) NODELET_INFO("planner %d: robot %d claims again; back in the subgraph", robot_id_, k);
       });
     }));
-    subs_.push_back(nh.subscribe<mapnbv_msgs::Beacon>("inbox/beacons", 50, [this](const mapnbv_msgs::Beacon::ConstPtr& m) {
+    comm_subs_.push_back(comm.subscribe<mapnbv_msgs::Beacon>("inbox/beacons", 50, [this](const mapnbv_msgs::Beacon::ConstPtr& m) {
       if (static_cast<int>(m->robot_id) == robot_id_ || !inbox_->accept(*m, m->robot_id, "beacons")) return;
       update([&] { neighbours_[static_cast<int>(m->robot_id)] = {*m, ros::WallTime::now()}; });
     }));
-    beacon_timer_ = nh.createWallTimer(ros::WallDuration(beacon_period_), [this](const ros::WallTimerEvent&) { sendBeacon(); });
+    beacon_timer_ = comm.createWallTimer(ros::WallDuration(beacon_period_), [this](const ros::WallTimerEvent&) { sendBeacon(); });
     running_ = true;
     worker_ = std::thread([this] { run(); });
     NODELET_INFO("planner for robot %d: %s mode, lambda %.2f, tau %.2f, %s visibility, %s distance, voxel %.3f m",
@@ -589,6 +599,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::unique_ptr<mapnbv::NbvPlanner> planner_;
   ros::Publisher goal_view_pub_, goal_path_pub_, capture_pub_, claim_pub_, beacon_pub_, status_pub_, viz_pub_;
   std::vector<ros::Subscriber> subs_;
+  std::unique_ptr<CallbackThread> comm_;  // beacons and claims (before what is made on it)
+  std::vector<ros::Subscriber> comm_subs_;
   ros::WallTimer beacon_timer_;
   std::mutex mutex_;
   std::condition_variable cv_;

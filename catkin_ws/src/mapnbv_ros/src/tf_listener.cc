@@ -5,30 +5,25 @@
 namespace mapnbv_ros {
 
 TfListener::TfListener(tf2::BufferCore& buffer, const ros::NodeHandle& nh, std::uint32_t queue_size, bool spin_thread)
-    : buffer_(buffer), nh_(nh) {
-  nh_.setCallbackQueue(&queue_);
+    : buffer_(buffer), callbacks_(nh, spin_thread) {
+  ros::NodeHandle& n = callbacks_.nodeHandle();
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   // Absolute names, as tf2_ros uses (a launch file may still remap them).
-  tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
+  tf_sub_ = n.subscribe<tf2_msgs::TFMessage>(
       "/tf", queue_size, [this](const ros::MessageEvent<const tf2_msgs::TFMessage>& e) { onMessage(e, false); },
       ros::VoidConstPtr(), hints);
-  static_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
+  static_sub_ = n.subscribe<tf2_msgs::TFMessage>(
       "/tf_static", queue_size, [this](const ros::MessageEvent<const tf2_msgs::TFMessage>& e) { onMessage(e, true); },
       ros::VoidConstPtr(), hints);
-  if (spin_thread)
-    thread_ = std::thread([this] {
-      while (running_ && nh_.ok()) queue_.callAvailable(ros::WallDuration(0.01));
-    });
 }
 
 TfListener::~TfListener() {
-  running_ = false;
-  if (thread_.joinable()) thread_.join();
+  callbacks_.stop();
   tf_sub_.shutdown();
   static_sub_.shutdown();
 }
 
-void TfListener::spinOnce(ros::WallDuration timeout) { queue_.callAvailable(timeout); }
+void TfListener::spinOnce(ros::WallDuration timeout) { callbacks_.spinOnce(timeout); }
 
 void TfListener::onMessage(const ros::MessageEvent<const tf2_msgs::TFMessage>& event, bool is_static) {
   const std::string& authority = event.getPublisherName();

@@ -7,13 +7,11 @@
 // spins them on a thread of its own, as tf2_ros does.
 #pragma once
 
-#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2/buffer_core.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <atomic>
-#include <thread>
+#include "mapnbv_ros/callback_thread.h"
 
 namespace mapnbv_ros {
 
@@ -35,11 +33,8 @@ class TfListener {
   void onMessage(const ros::MessageEvent<const tf2_msgs::TFMessage>& event, bool is_static);
 
   tf2::BufferCore& buffer_;
-  ros::NodeHandle nh_;
-  ros::CallbackQueue queue_;
+  CallbackThread callbacks_;  // before the subscribers: they go first
   ros::Subscriber tf_sub_, static_sub_;
-  std::atomic<bool> running_{true};
-  std::thread thread_;
 };
 
 }  // namespace mapnbv_ros
