@@ -1,6 +1,10 @@
-# Standard benchmark (issue 5): the developer object set, every team strategy, teams of 2, 4
-# and 6, one seed. Run it with launch_scripts/benchmark.sh (about 50 minutes on 2 cores); results
-# and REPORT.md go to results/benchmark. Relative paths resolve against this file.
+# Standard benchmark (issues 5, 15): the developer object set, every team strategy, teams of 2, 4
+# and 6, one seed (--seeds 1,2,3 for three). MAP-NBV in both profiles: map_nbv is the default
+# (config/planner.yaml), map_nbv_paper the paper's (config/profiles/paper); the other team
+# strategies plan on the default's view space; frontier is the issue-5 baseline (+-15 deg
+# sphere), frontier_pitched_cap the same with the upper rings that the default's cap matches.
+# Run it with launch_scripts/benchmark.sh; results and REPORT.md go to results/benchmark.
+# Relative paths resolve against this file.
 #   mapnbv_evaluate --experiment config/benchmark.yaml [--jobs 2] [--strategies map_nbv,frontier]
 #       [--team-sizes 2] [--objects ~/my_meshes --up-axis y --size 30]
 title: "MAP-NBV benchmark: developer object set (procedural + FlightGear)"
@@ -23,7 +27,10 @@ objects:
     per_class: 2
     size: 20.0
 strategies:
-  - type: map_nbv             # CO(d)-CP(d)-Greedy
+  - type: map_nbv             # CO(d)-CP(d)-Greedy, the default profile
+  - type: map_nbv             # the paper's profile: yaw-only rings, no ground/proximity checks
+    name: map_nbv_paper
+    profile: paper
   - type: io_ip               # IO-IP
   - type: centralized_greedy  # CO(c)-CP(c)-Greedy
   - type: centralized_optimal # CO(c)-CP(c)-Optimal
@@ -35,6 +42,9 @@ strategies:
       azimuth_step_deg: 30.0
       elevations_deg: [-15.0, 0.0, 15.0]
       ray_subsample: 16
+  - type: frontier            # the baseline on a view sphere with the default's upper views
+    name: frontier_pitched_cap
+    frontier: {pitch_to_centre: true, elevations_deg: [-15.0, 0.0, 15.0, 45.0, 70.0]}
   - type: oracle              # ground truth as the prediction (upper bound)
   - type: random              # random reachable views (lower bound)
 team_sizes: [2, 4, 6]

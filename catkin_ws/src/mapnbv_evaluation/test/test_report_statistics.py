@@ -177,6 +177,21 @@ class TestBootstrapAndVerdicts(unittest.TestCase):
         self.assertEqual(mr.verdict_ci(-4.0, 9.0, band=5.0, n=5), "inconclusive")
         self.assertEqual(mr.verdict_ci(float("nan"), 1.0), "not measured")
 
+    def test_claims_against_every_frontier_baseline(self):
+        def baselines(strategies, cid):
+            return sorted({c["b"] for c in mr.claim_specs([2, 4], strategies) if c["id"] == cid})
+        self.assertEqual(baselines(["map_nbv", "frontier"], "(f)"), ["frontier"])
+        both = ["map_nbv", "frontier", "frontier_pitched_cap", "oracle"]
+        self.assertEqual(baselines(both, "(f)"), ["frontier", "frontier_pitched_cap"])
+        self.assertEqual(baselines(both, "(g)"), ["frontier", "frontier_pitched_cap"])
+        self.assertEqual(baselines(both, "(a)"), ["frontier"])  # the paper's claim: its baseline
+        self.assertEqual(len([c for c in mr.claim_specs([2, 4], both) if c["id"] == "(f)"]), 4)
+        profiles = mr.claim_specs([2], ["map_nbv", "map_nbv_paper", "frontier"])
+        a = [c for c in profiles if c["id"] == "(a)"]
+        self.assertEqual([c["a"] for c in a], ["map_nbv", "map_nbv_paper"])
+        self.assertNotEqual(a[0]["text"], a[1]["text"])  # each its own row in the report
+        self.assertEqual({c["b"] for c in profiles if c["id"] == "(c)"}, {"map_nbv", "map_nbv_paper"})
+
     def test_per_object_statistic(self):
         self.assertAlmostEqual(mr.per_object_statistic(110.0, 100.0, "rel"), 10.0)
         self.assertAlmostEqual(mr.per_object_statistic(8.0, 10.0, "red"), 20.0)

@@ -234,14 +234,14 @@ class AnalysisSections:
                "(%d resamples, RNG seed %d). Seeds in the results: %s."
                % (BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED, ", ".join(str(s) for s in seeds)))
         self.w()
-        self.claims = [evaluate_claim(res, spec) for spec in claim_specs(res.team_sizes)]
+        self.claims = [evaluate_claim(res, spec) for spec in claim_specs(res.team_sizes, res.strategies)]
         p = self.figure("paired_claims.png", "Paired differences with 95% bootstrap intervals")
         self.plot(fig_paired, p, self.claims)
         rows, seen = [], set()
         for c in self.claims:
             ours = format_interval(c) if finite(c["estimate"]) else "not measured (%s)" % c["why"]
-            first = c["id"] not in seen
-            seen.add(c["id"])
+            first = (c["id"], c["text"]) not in seen  # a claim's rows: one per team size
+            seen.add((c["id"], c["text"]))
             rows.append([c["id"] if first else "", c["text"] if first else "", c["team_size"],
                          c["paper"], ours, c["n"] or "n/a", format_seeds(c["seeds"]),
                          c["verdict"]])

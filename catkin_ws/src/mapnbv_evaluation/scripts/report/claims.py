@@ -145,44 +145,68 @@ def verdict_ci(lo, hi, direction=1, band=None, n=None, min_objects=MIN_OBJECTS):
     return "supported" if hi < 0 else ("contradicted" if lo > 0 else "inconclusive")
 
 
-def claim_specs(team_sizes):
+def frontier_baselines(strategies):
+    """The frontier baselines to hold MAP-NBV against: `frontier` (the paper's baseline) and
+    every variant in the results named frontier_* (e.g. on the default's view space)."""
+    return ["frontier"] + sorted(s for s in (strategies or []) if s.startswith("frontier_"))
+
+
+def map_nbv_profiles(strategies):
+    """The MAP-NBV runs whose claims are checked: `map_nbv` (the default profile) and every
+    variant in the results named map_nbv_* (e.g. map_nbv_paper, the paper's profile)."""
+    return ["map_nbv"] + sorted(s for s in (strategies or []) if s.startswith("map_nbv_"))
+
+
+def claim_specs(team_sizes, strategies=None):
     """The claims checked with paired intervals: dicts with id, text, a, b, metric, kind,
     team_size, direction (+1: the statistic is positive if the claim holds, -1: negative) or
-    band (equivalence within +-band), paper (text) and needs (an optional column)."""
+    band (equivalence within +-band), paper (text) and needs (an optional column). Each claim
+    is checked for every MAP-NBV profile in `strategies`, (f) and (g) against every frontier
+    baseline there."""
     sizes = list(team_sizes) or [2, 4, 6]
-    out = [dict(id="(a)", text="MAP-NBV sees more points than the frontier baseline: "
-                "(map_nbv - frontier) / frontier", a="map_nbv", b="frontier",
+    out = []
+    for a in map_nbv_profiles(strategies):
+        out += _claims_of(a, "MAP-NBV" if a == "map_nbv" else "MAP-NBV (%s)" % a, sizes, strategies)
+    return out
+
+
+def _claims_of(a, who, sizes, strategies):
+    out = [dict(id="(a)", text="%s sees more points than the frontier baseline: "
+                "(%s - frontier) / frontier" % (who, a), a=a, b="frontier",
                 metric="team_points_seen", kind="rel", team_size=2, direction=1,
                 paper="+%.2f%%" % PAPER_TABLE1_MEAN)]
     for t in (2, 4, 6):
-        out.append(dict(id="(b)", text="MAP-NBV's CD-l2 at stop lower than IO-IP's: (io_ip - "
-                        "map_nbv) / io_ip", a="map_nbv", b="io_ip", metric="cd_l2", kind="red",
+        out.append(dict(id="(b)", text="%s's CD-l2 at stop lower than IO-IP's: (io_ip - "
+                        "%s) / io_ip" % (who, a), a=a, b="io_ip", metric="cd_l2", kind="red",
                         team_size=t, direction=1, paper="%g-%g%%" % PAPER_IOIP_RANGE))
     for t, ratio in PAPER_SPEEDUP.items():
-        out.append(dict(id="(c)", text="CO(c)-CP(c)-Optimal slower than MAP-NBV: assignment "
-                        "time ratio (geometric mean)", a="centralized_optimal", b="map_nbv",
+        out.append(dict(id="(c)", text="CO(c)-CP(c)-Optimal slower than %s: assignment "
+                        "time ratio (geometric mean)" % who, a="centralized_optimal", b=a,
                         metric="assignment_ms_mean", kind="logratio", team_size=t, direction=1,
                         paper="%gx" % ratio))
     for t in sizes:
-        out.append(dict(id="(d)", text="MAP-NBV comparable to CO(c)-CP(c)-Optimal: CD-l2 gap "
-                        "(map_nbv - optimal) / optimal within +-%g%%" % COMPARABLE_PCT,
-                        a="map_nbv", b="centralized_optimal", metric="cd_l2", kind="rel",
+        out.append(dict(id="(d)", text="%s comparable to CO(c)-CP(c)-Optimal: CD-l2 gap "
+                        "(%s - optimal) / optimal within +-%g%%" % (who, a, COMPARABLE_PCT),
+                        a=a, b="centralized_optimal", metric="cd_l2", kind="rel",
                         team_size=t, band=COMPARABLE_PCT, paper="\"comparably\""))
     for t in sizes:
         out.append(dict(id="(e)", text="CO(c)-CP(c)-Greedy only marginally better: CD-l2 "
-                        "(map_nbv - greedy) / map_nbv within +-%g%%" % MARGINAL_PCT,
-                        a="centralized_greedy", b="map_nbv", metric="cd_l2", kind="red",
+                        "(%s - greedy) / %s within +-%g%%" % (a, a, MARGINAL_PCT),
+                        a="centralized_greedy", b=a, metric="cd_l2", kind="red",
                         team_size=t, band=MARGINAL_PCT, paper="\"marginally\""))
-    for t in sizes:
-        out.append(dict(id="(f)", text="MAP-NBV covers more at 1% than the frontier baseline: "
-                        "coverage_strict at stop, map_nbv - frontier (points)", a="map_nbv",
-                        b="frontier", metric="coverage_strict", kind="pp", team_size=t,
-                        direction=1, paper="(not in the paper)", needs="coverage_strict"))
-    for t in sizes:
-        out.append(dict(id="(g)", text="MAP-NBV flies less than the frontier baseline: team "
-                        "distance (map_nbv - frontier) / frontier", a="map_nbv", b="frontier",
-                        metric="distance_flown_total", kind="rel", team_size=t, direction=-1,
-                        paper="(not in the paper)"))
+    def baseline(f):
+        return "the frontier baseline" if f == "frontier" else f
+    for f in frontier_baselines(strategies):
+        for t in sizes:
+            out.append(dict(id="(f)", text="%s covers more at 1%% than %s: coverage_strict at "
+                            "stop, %s - %s (points)" % (who, baseline(f), a, f), a=a, b=f,
+                            metric="coverage_strict", kind="pp", team_size=t, direction=1,
+                            paper="(not in the paper)", needs="coverage_strict"))
+    for f in frontier_baselines(strategies):
+        for t in sizes:
+            out.append(dict(id="(g)", text="%s flies less than %s: team distance (%s - "
+                            "%s) / %s" % (who, baseline(f), a, f, f), a=a, b=f, metric="distance_flown_total",
+                            kind="rel", team_size=t, direction=-1, paper="(not in the paper)"))
     return out
 
 

@@ -303,12 +303,14 @@ def fig_reach(res, path, reach, fractions):
 
 
 def fig_paired(path, claims):
-    """Forest plot of the paired comparisons: one panel per claim letter, one row per team size
-    (estimate and 95% interval), the zero line (1 for ratios) and equivalence bands."""
+    """Forest plot of the paired comparisons: one panel per claim (its letter and the two
+    strategies compared), one row per team size (estimate and 95% interval), the zero line (1
+    for ratios) and equivalence bands."""
     groups = []
     for c in claims:
-        if not groups or groups[-1][0] != c["id"]:
-            groups.append((c["id"], []))
+        key = (c["id"], c["a"], c["b"])
+        if not groups or groups[-1][0] != key:
+            groups.append((key, []))
         groups[-1][1].append(c)
     cols = min(4, max(1, len(groups)))
     rows = (len(groups) + cols - 1) // cols
@@ -316,7 +318,7 @@ def fig_paired(path, claims):
                              squeeze=False)
     axes = axes.ravel()
     colours = {"supported": "#2ca02c", "contradicted": "#d62728", "inconclusive": "#7f7f7f"}
-    for ax, (cid, cs) in zip(axes, groups):
+    for ax, ((cid, _, _), cs) in zip(axes, groups):
         y = np.arange(len(cs))[::-1]
         ratio = cs[0]["kind"] == "logratio"
         ref = 1.0 if ratio else 0.0

@@ -18,23 +18,27 @@ from collections import OrderedDict, defaultdict
 # Strategies: fixed order (map_nbv first), labels and colours; unknown names come after.
 # --------------------------------------------------------------------------------------
 
-KNOWN_STRATEGIES = ["map_nbv", "centralized_optimal", "centralized_greedy", "io_ip",
-                    "frontier", "oracle", "random"]
+KNOWN_STRATEGIES = ["map_nbv", "map_nbv_paper", "centralized_optimal", "centralized_greedy", "io_ip",
+                    "frontier", "frontier_pitched_cap", "oracle", "random"]
 STRATEGY_LABELS = {
     "map_nbv": "MAP-NBV (CO(d)-CP(d)-Greedy)",
+    "map_nbv_paper": "MAP-NBV, paper profile",
     "centralized_optimal": "CO(c)-CP(c)-Optimal",
     "centralized_greedy": "CO(c)-CP(c)-Greedy",
     "io_ip": "IO-IP",
     "frontier": "Frontier baseline",
+    "frontier_pitched_cap": "Frontier, pitched sphere + upper rings",
     "oracle": "Oracle",
     "random": "Random",
 }
 STRATEGY_COLOURS = {
     "map_nbv": "#1f77b4",              # blue
+    "map_nbv_paper": "#aec7e8",        # light blue
     "centralized_optimal": "#2ca02c",  # green
     "centralized_greedy": "#bcbd22",   # olive
     "io_ip": "#d62728",                # red
     "frontier": "#ff7f0e",             # orange
+    "frontier_pitched_cap": "#ffbb78",  # light orange
     "oracle": "#7f7f7f",               # grey
     "random": "#8c564b",               # brown
 }
