@@ -192,6 +192,24 @@ class TestBootstrapAndVerdicts(unittest.TestCase):
         self.assertNotEqual(a[0]["text"], a[1]["text"])  # each its own row in the report
         self.assertEqual({c["b"] for c in profiles if c["id"] == "(c)"}, {"map_nbv", "map_nbv_paper"})
 
+    def test_paired_per_round(self):
+        # Three objects; map_nbv is 5 points above frontier after round 0, stops after round 1
+        # (keeps its value), and frontier passes it in round 2 by 5 points on every object.
+        def rec(rd, v):
+            return {"round": rd, "distance": 10.0 * rd, "coverage_strict": v}
+        series = {}
+        for o in ("a", "b", "c"):
+            series[(o, "car", "procedural", "map_nbv", 2, 1)] = [rec(0, 0.60), rec(1, 0.80)]
+            series[(o, "car", "procedural", "frontier", 2, 1)] = [rec(0, 0.55), rec(1, 0.80),
+                                                                   rec(2, 0.85)]
+            series[(o, "car", "procedural", "frontier", 4, 1)] = [rec(0, 0.1)]  # other team size
+        per = mr.paired_per_round(series, "coverage_strict", "map_nbv", "frontier", 2)
+        self.assertEqual([c["round"] for c in per], [0, 1, 2])
+        self.assertEqual([c["n"] for c in per], [3, 3, 3])
+        for c, want, verdict in zip(per, (5.0, 0.0, -5.0), ("supported", "inconclusive", "contradicted")):
+            self.assertAlmostEqual(c["estimate"], want, places=6)
+            self.assertEqual(c["verdict"], verdict)
+
     def test_per_object_statistic(self):
         self.assertAlmostEqual(mr.per_object_statistic(110.0, 100.0, "rel"), 10.0)
         self.assertAlmostEqual(mr.per_object_statistic(8.0, 10.0, "red"), 20.0)

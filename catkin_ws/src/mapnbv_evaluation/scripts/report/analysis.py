@@ -6,7 +6,8 @@ bootstrap intervals."""
 from collections import Counter, OrderedDict
 
 from .claims import (BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED, MIN_OBJECTS, claim_specs,
-                     evaluate_claim, format_interval, format_seeds)
+                     evaluate_claim, format_interval, format_seeds, frontier_baselines,
+                     map_nbv_profiles, paired_per_round)
 from .figures import fig_auc, fig_curves, fig_paired, fig_reach
 from .metrics import (CEILING_FRACTIONS, STOP_COLUMNS, auc_table, budgets, distance_curves,
                       mission_series, reach_table, stop_table)
@@ -262,5 +263,39 @@ class AnalysisSections:
         self.w("Summary: %s." % ", ".join("%d %s" % (counts[v], v) for v in
                                             ("supported", "contradicted", "inconclusive",
                                              "not measured") if counts[v]))
+        self.w()
+        self.section_rounds_paired()
+
+    def section_rounds_paired(self):
+        """Coverage at 1% round by round, each MAP-NBV profile against each frontier baseline:
+        "at least the baseline's coverage at every round" holds where no round is contradicted."""
+        res = self.res
+        if not res.has_column("rounds", "coverage_strict"):
+            return
+        pairs = [(a, f, t) for a in map_nbv_profiles(res.strategies) for f in
+                 frontier_baselines(res.strategies) for t in res.team_sizes
+                 if res.has(a, t) and res.has(f, t)]
+        if not pairs:
+            return
+        self.w("### Coverage (1%) round by round against the frontier baselines")
+        self.w()
+        self.w("Per round k, the paired difference in team coverage at 1% after round k (points; a "
+               "mission keeps its last value after it stops), with its 95% bootstrap interval over "
+               "objects, as above. Verdict per round as for a directional claim; **no round "
+               "contradicted** means MAP-NBV is not below the baseline at any round.")
+        self.w()
+        rows = []
+        for a, f, t in pairs:
+            per = paired_per_round(self.series, "coverage_strict", a, f, t)
+            cells = ["%+.1f [%+.1f, %+.1f]%s" % (c["estimate"], c["low"], c["high"],
+                                                 {"supported": " +", "contradicted": " -"}.get(
+                                                     c["verdict"], ""))
+                     if finite(c["estimate"]) else "n/a" for c in per]
+            worst = [c["round"] for c in per if c["verdict"] == "contradicted"]
+            rows.append(["`%s` - `%s`" % (a, f), t, " / ".join(cells),
+                         "no round contradicted" if not worst else
+                         "contradicted at round %s" % ", ".join(str(k) for k in worst)])
+        self.w(md_table(["pair", "robots", "rounds 0, 1, ...: mean [95% CI] (+ supported, - "
+                         "contradicted)", "at every round"], rows, ["l", "r", "l", "l"]))
         self.w()
 

@@ -237,6 +237,42 @@ def evaluate_claim(res, spec):
     return out
 
 
+def paired_per_round(series, metric, a, b, team_size, kind="pp"):
+    """Strategy a against b at one team size, round by round: per mission the team value after
+    round k (a mission keeps its last value after it stops), per object the mean over seeds,
+    then the per-object statistic and its bootstrap interval over objects. Returns a list of
+    dicts (round, estimate, low, high, n, verdict: the claim "a at least b", supported when the
+    interval lies above zero, contradicted when below), rounds 0 to the last round either ran."""
+    runs = {}  # (strategy, object key) -> [per-seed list of (round, value)]
+    last = -1
+    for m, recs in series.items():
+        obj, cls, src, strategy, t, _seed = m
+        if t != team_size or strategy not in (a, b):
+            continue
+        vals = [(r["round"], r[metric]) for r in recs if finite(r[metric])]
+        if vals:
+            runs.setdefault((strategy, (cls, obj, src)), []).append(vals)
+            last = max(last, vals[-1][0])
+
+    def at(vals, k):  # the value after round k; NaN before the first record
+        v = [x for rd, x in vals if rd <= k]
+        return v[-1] if v else float("nan")
+    out = []
+    objects = sorted({o for (s, o) in runs if s == a} & {o for (s, o) in runs if s == b})
+    for k in range(last + 1):
+        values = []
+        for o in objects:
+            va = [at(v, k) for v in runs[(a, o)]]
+            vb = [at(v, k) for v in runs[(b, o)]]
+            va, vb = [x for x in va if finite(x)], [x for x in vb if finite(x)]
+            if va and vb:
+                values.append(per_object_statistic(sum(va) / len(va), sum(vb) / len(vb), kind))
+        est, lo, hi = bootstrap_mean_ci(values)
+        out.append(dict(round=k, estimate=est, low=lo, high=hi, n=len(values),
+                        verdict=verdict_ci(lo, hi, 1, n=len(values))))
+    return out
+
+
 def format_interval(c):
     """'+10.00% [+9.10%, +11.00%]' in the claim's unit."""
     if not finite(c["estimate"]):
