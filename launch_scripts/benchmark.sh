@@ -2,7 +2,7 @@
 # The standard benchmark (issue 5): every team strategy on the developer object set at 2, 4 and 6
 # robots, then REPORT.md with plots. Installs what is missing, builds, makes the object data if
 # it is not there, and resumes an interrupted run (finished missions are skipped).
-# About 50 minutes on 2 cores (420 missions). Usage:
+# About an hour on 2 cores (540 missions: 59 min, plus 3 for screenshots and ceilings). Usage:
 #   benchmark.sh [mapnbv_evaluate args, e.g. --team-sizes 2 --strategies map_nbv,frontier --force]
 #   MAPNBV_BENCHMARK_OUT=/tmp/b benchmark.sh --objects ~/meshes --up-axis y --size 30
 set -euo pipefail

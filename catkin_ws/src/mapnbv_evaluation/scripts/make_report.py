@@ -47,7 +47,15 @@ def main(argv=None):
     ap.add_argument("--command", help="the command that produced the results (Reproduce section)")
     ap.add_argument("--no-figures", action="store_true",
                     help="write the markdown only, without drawing figures/ (faster)")
+    ap.add_argument("--config-dir", help="the nodes' YAML the results were made with, for the "
+                    "planner's default view space (default: this repository's config/)")
     args = ap.parse_args(argv)
+    if args.config_dir:
+        if not os.path.isfile(os.path.join(args.config_dir, "planner.yaml")):
+            print("make_report.py: error: --config-dir %s: no planner.yaml there" % args.config_dir,
+                  file=sys.stderr)
+            return 2
+        os.environ["MAPNBV_CONFIG_DIR"] = args.config_dir
     try:
         rep = make_report(args.results_dir, args.out, args.notes, args.title, args.command, argv,
                           figures=not args.no_figures)

@@ -15,6 +15,9 @@ sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 
 import make_report as mr  # noqa: E402
 
+# The synthetic results below plan on the paper's rings (tables.strategy_view_spaces).
+os.environ["MAPNBV_CONFIG_DIR"] = os.path.join(HERE, "fixture_config")
+
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 # --------------------------------------------------------------------------------------

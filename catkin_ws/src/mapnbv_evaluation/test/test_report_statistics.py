@@ -190,7 +190,29 @@ class TestBootstrapAndVerdicts(unittest.TestCase):
         a = [c for c in profiles if c["id"] == "(a)"]
         self.assertEqual([c["a"] for c in a], ["map_nbv", "map_nbv_paper"])
         self.assertNotEqual(a[0]["text"], a[1]["text"])  # each its own row in the report
-        self.assertEqual({c["b"] for c in profiles if c["id"] == "(c)"}, {"map_nbv", "map_nbv_paper"})
+        self.assertEqual({c["b"] for c in profiles if c["id"] == "(c)"}, {"map_nbv"})  # same view space only
+        self.assertEqual({c["id"] for c in profiles if c["a"] == "map_nbv_paper"}, {"(a)", "(f)", "(g)"})
+
+    def test_view_space_follows_the_planner_config(self):
+        tmp = tempfile.mkdtemp(prefix="mapnbv_report_config_")
+        try:
+            os.makedirs(os.path.join(tmp, "profiles", "paper"))
+            with open(os.path.join(tmp, "planner.yaml"), "w") as f:
+                f.write("tau: 0.95\nplanner:\n  candidates:\n    type: pitched_cap\n")
+            with open(os.path.join(tmp, "profiles", "paper", "planner.yaml"), "w") as f:
+                f.write("planner:\n  candidates:\n    type: paper\n")
+            exp = {"strategies": ["io_ip", {"type": "map_nbv"}, {"type": "map_nbv", "name": "p", "profile": "paper"},
+                                  {"type": "map_nbv", "name": "e", "view_space": {"type": "ellipse_cap"}},
+                                  {"type": "frontier", "name": "f"}]}
+            self.assertEqual(mr.strategy_view_spaces(exp, tmp), {"io_ip": "pitched_cap", "map_nbv": "pitched_cap",
+                                                                 "p": "paper", "e": "ellipse_cap",
+                                                                 "f": "frontier_sphere"})
+            self.assertEqual(mr.planner_view_space(os.path.join(tmp, "missing")), "paper")  # built-in default
+            rc, _, err = run_main([tmp, "--config-dir", os.path.join(tmp, "missing")])
+            self.assertEqual(rc, 2)
+            self.assertIn("--config-dir %s: no planner.yaml there" % os.path.join(tmp, "missing"), err)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
 
     def test_paired_per_round(self):
         # Three objects; map_nbv is 5 points above frontier after round 0, stops after round 1

@@ -160,13 +160,16 @@ def map_nbv_profiles(strategies):
 def claim_specs(team_sizes, strategies=None):
     """The claims checked with paired intervals: dicts with id, text, a, b, metric, kind,
     team_size, direction (+1: the statistic is positive if the claim holds, -1: negative) or
-    band (equivalence within +-band), paper (text) and needs (an optional column). Each claim
-    is checked for every MAP-NBV profile in `strategies`, (f) and (g) against every frontier
-    baseline there."""
+    band (equivalence within +-band), paper (text) and needs (an optional column). All claims
+    are checked for `map_nbv`; for the other MAP-NBV profiles in `strategies` only those against
+    the frontier baselines, (a), (f) and (g): IO-IP and the central strategies plan on the
+    default's view space, so (b)-(e) would compare view spaces, not team strategies. (f) and (g)
+    are checked against every frontier baseline there."""
     sizes = list(team_sizes) or [2, 4, 6]
     out = []
     for a in map_nbv_profiles(strategies):
-        out += _claims_of(a, "MAP-NBV" if a == "map_nbv" else "MAP-NBV (%s)" % a, sizes, strategies)
+        claims = _claims_of(a, "MAP-NBV" if a == "map_nbv" else "MAP-NBV (%s)" % a, sizes, strategies)
+        out += [c for c in claims if a == "map_nbv" or c["id"] in ("(a)", "(f)", "(g)")]
     return out
 
 

@@ -266,9 +266,41 @@ class Results:
         return m.group(1) if m else str(self.experiment["commit"])
 
 
-def strategy_view_spaces(experiment):
+# The repository's node configuration: the planner's default view space and its profiles'.
+CONFIG_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                           "..", "..", "..", "..", "..", "config"))
+
+
+def config_dir():
+    """Where the nodes' YAML is read from: $MAPNBV_CONFIG_DIR (make_report.py --config-dir),
+    else this repository's config/."""
+    return os.environ.get("MAPNBV_CONFIG_DIR") or CONFIG_DIR
+
+
+def planner_view_space(config_dir=None, profile=None):
+    """The candidates type of config_dir/planner.yaml, or of a profile's planner.yaml where it
+    sets one; "paper" when neither says (the planner's built-in default)."""
+    import yaml
+    config_dir = config_dir or globals()["config_dir"]()
+    for path in ([os.path.join(config_dir, "profiles", profile, "planner.yaml")] if profile else []) + \
+            [os.path.join(config_dir, "planner.yaml")]:
+        try:
+            with open(path) as f:
+                doc = yaml.safe_load(f) or {}
+        except (OSError, yaml.YAMLError):
+            continue
+        t = ((doc.get("planner") or {}).get("candidates") or {}).get("type")
+        if t:
+            return t
+    return "paper"
+
+
+def strategy_view_spaces(experiment, config_dir=None):
     """{strategy name: the view space whose ceiling bounds it, or None when the ceiling tool does
-    not know it}, from experiment.yaml's strategies (type, name, view_space, frontier)."""
+    not know it}, from experiment.yaml's strategies (type, name, view_space, profile, frontier);
+    a strategy without its own view space plans on the planner's (planner_view_space: this
+    repository's config or --config-dir: a report of results made before a change of the default
+    needs the config of their commit)."""
     out = {}
     for entry in (experiment or {}).get("strategies") or []:
         if isinstance(entry, str):
@@ -282,7 +314,8 @@ def strategy_view_spaces(experiment):
                    tuple(float(e) for e in f.get("elevations_deg", (-15.0, 0.0, 15.0))))
             out[name] = FRONTIER_SPHERES.get(key)
         else:
-            out[name] = (entry.get("view_space") or {}).get("type", "paper")
+            out[name] = (entry.get("view_space") or {}).get("type") or \
+                planner_view_space(config_dir, entry.get("profile"))
     return out
 
 
