@@ -271,7 +271,7 @@ CONFIG_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__fil
                                            "..", "..", "..", "..", "..", "config"))
 
 
-def config_dir():
+def default_config_dir():
     """Where the nodes' YAML is read from: $MAPNBV_CONFIG_DIR (make_report.py --config-dir),
     else this repository's config/."""
     return os.environ.get("MAPNBV_CONFIG_DIR") or CONFIG_DIR
@@ -281,7 +281,7 @@ def planner_view_space(config_dir=None, profile=None):
     """The candidates type of config_dir/planner.yaml, or of a profile's planner.yaml where it
     sets one; "paper" when neither says (the planner's built-in default)."""
     import yaml
-    config_dir = config_dir or globals()["config_dir"]()
+    config_dir = config_dir or default_config_dir()
     for path in ([os.path.join(config_dir, "profiles", profile, "planner.yaml")] if profile else []) + \
             [os.path.join(config_dir, "planner.yaml")]:
         try:
