@@ -18,7 +18,14 @@ planner:
   discard_free_space_predictions: true  # predicted points in known-free space are refuted: no gain
   fallback: far_side      # no gain / nothing reachable / negligible gain on the prediction: plan again on
                           # far_side (the observation's reflection behind itself) | principal_symmetry | mirror | none
-  fallback_min_gain: 0.01 # x observed voxels: a best gain below this counts as none
+  # The fallback only where the prediction itself fails (no gain or nothing reachable before the
+  # claims), not for small gains nor where the lower IDs' claims took it all: the team covers that
+  # prediction this round. On the development objects (config/benchmark_fallback.yaml, seed 1,
+  # results/benchmark/ANALYSIS.md) against 0.01 and true: coverage at 1% 0.916 / 0.936 / 0.938
+  # against 0.903 / 0.923 / 0.930 at 2 / 4 / 6 robots, distance 125 / 186 / 246 m against
+  # 148 / 280 / 390 m. The sky-outlier rescue (test_mission_runner) holds either way.
+  fallback_min_gain: 0.0  # x observed voxels: a best gain below this counts as none
+  fallback_after_claims: false  # true: also when only the claims leave no gain (nbv_planner.h)
   min_gain_ratio: 0.0     # x predicted surface voxels: a view that would see less new surface is not worth a
                           # flight: hold (the novelty stop follows); 0: any gain (paper)
   refute_unseen: false    # predicted voxels a view taken was to see and did not are dropped (nbv_planner.h)

@@ -246,11 +246,18 @@ TEST(MissionRobustness, FallbackPlansOnTheObservationWhenThePredictionGivesNothi
   const double without = finalCoverage(c);
   EXPECT_LT(without, 0.7) << "the injected prediction should break the mission without a fallback";
   c.strategy.planner.fallback = "far_side";
-  std::vector<RoundRecord> records = MissionRunner(c).run();
-  EXPECT_GE(records.back().team.coverage, 0.8);
-  int fallbacks = 0;
-  for (const auto& r : records) fallbacks += !r.fallback.empty();
-  EXPECT_GT(fallbacks, 0) << "the rescue must be the fallback's, and said";
+  // Both triggers: negligible gains and claims too (the struct's), and only where the prediction
+  // fails before the claims (config/planner.yaml's).
+  for (const bool project_default : {false, true}) {
+    SCOPED_TRACE(project_default ? "fallback only where the prediction fails" : "negligible gains and claims too");
+    c.strategy.planner.fallback_min_gain = project_default ? 0.0 : 0.01;
+    c.strategy.planner.fallback_after_claims = !project_default;
+    std::vector<RoundRecord> records = MissionRunner(c).run();
+    EXPECT_GE(records.back().team.coverage, 0.8);
+    int fallbacks = 0;
+    for (const auto& r : records) fallbacks += !r.fallback.empty();
+    EXPECT_GT(fallbacks, 0) << "the rescue must be the fallback's, and said";
+  }
 }
 
 // min_gain_ratio and refute_unseen on the L-shaped building, whose principal-symmetry

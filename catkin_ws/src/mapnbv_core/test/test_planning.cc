@@ -532,6 +532,42 @@ TEST(NbvSelection, FallbackPreparedBeforeTheClaimsDecidesTheSame) {
   }
 }
 
+// fallback_after_claims false: claims that leave a robot nothing on the prediction do not send it
+// to the fallback (the team covers the prediction this round; it holds), and nothing is prepared
+// for them; a claim-free decision that needs the fallback still gets it.
+TEST(NbvSelection, FallbackOnlyWhereThePredictionFailsWithoutAfterClaims) {
+  const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 2});
+  PointCloud observed;
+  for (const auto& p : predicted)
+    if (p.x() > 0.6f) observed.push_back(p);
+  NbvPlannerConfig cfg = smallPlannerConfig();
+  cfg.distance = "euclidean";
+  cfg.fallback_after_claims = false;
+  const NbvPlanner planner(cfg);
+  const Transform here = generateCandidateViews(predicted, cfg.candidates)[0].pose();
+  const PreparedDecision prepared = planner.prepare(here, observed, predicted, nullptr, true);
+  EXPECT_TRUE(prepared.claim_free_fallback.empty());
+  EXPECT_FALSE(prepared.fallback) << "claims alone no longer call for it";
+  Claim all;
+  all.robot_id = 0;
+  for (const auto& c : prepared.candidates) all.voxels.insert(all.voxels.end(), c.new_voxels.begin(), c.new_voxels.end());
+  const NbvDecision claimed = planner.decide(prepared, {all});
+  EXPECT_EQ(claimed.status, NbvDecision::Status::kNoGain);
+  EXPECT_TRUE(claimed.fallback.empty()) << claimed.fallback;
+  EXPECT_EQ(planner.decide(here, observed, predicted, nullptr, {all}).status, NbvDecision::Status::kNoGain);
+  // The same claims with the key on: the fallback, as before.
+  cfg.fallback_after_claims = true;
+  const NbvDecision before = NbvPlanner(cfg).decide(here, observed, predicted, nullptr, {all});
+  EXPECT_FALSE(before.fallback.empty());
+  // Everything predicted is observed: the prediction fails on its own, and the fallback decides.
+  const PreparedDecision covered = planner.prepare(here, predicted, predicted, nullptr, true);
+  EXPECT_FALSE(covered.claim_free_fallback.empty());
+  ASSERT_TRUE(covered.fallback);
+  const NbvDecision f = planner.decide(covered, {});
+  EXPECT_FALSE(f.fallback.empty());
+  EXPECT_NE(f.fallback.find("no candidate view would see anything new"), std::string::npos) << f.fallback;
+}
+
 // max_total_time bounds what one planner spends on searches: after it, goals that need a search
 // are unreachable and counted as timeouts; straight lines are still free.
 TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {

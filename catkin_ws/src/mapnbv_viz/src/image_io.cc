@@ -67,15 +67,37 @@ void drawTextLines(cv::Mat& image, const std::vector<std::string>& lines, cv::Po
 
 int drawRobotLegendRow(cv::Mat& image, int team_size, cv::Point top_left, double scale,
                        const std::vector<std::string>& suffix) {
+  // A row that does not fit the image (large teams) says "r<i>" instead of "robot <i>", then
+  // shrinks its text, then drops the suffixes: a legend cut off at the edge loses the robots it
+  // names last.
+  const auto labels = [&](const std::string& prefix, bool with_suffix) {
+    std::vector<std::string> out;
+    for (int i = 0; i < team_size; ++i) {
+      std::string text = prefix + std::to_string(i);
+      if (with_suffix && static_cast<std::size_t>(i) < suffix.size() && !suffix[i].empty()) text += " " + suffix[i];
+      out.push_back(text);
+    }
+    return out;
+  };
+  const auto rowWidth = [&](const std::vector<std::string>& texts, double s) {
+    const int row = textRowHeight(s), sw = std::max(6, static_cast<int>(std::lround(0.5 * row)));
+    int w = 0;
+    for (const auto& t : texts) w += sw + 4 + textWidth(t, s) + row / 2 + 4;
+    return w;
+  };
+  const int available = image.cols - top_left.x;
+  std::vector<std::string> texts = labels("robot ", true);
+  if (rowWidth(texts, scale) > available) texts = labels("r", true);
+  while (rowWidth(texts, scale) > available && scale > 0.3) scale *= 0.9;
+  if (rowWidth(texts, scale) > available) texts = labels("r", false);
+  while (rowWidth(texts, scale) > available && scale > 0.1) scale *= 0.9;
   const int row = textRowHeight(scale), sw = std::max(6, static_cast<int>(std::lround(0.5 * row)));
   const int base = baselineOf(top_left.y, scale);
   int x = top_left.x;
   for (int i = 0; i < team_size; ++i) {
     cv::rectangle(image, cv::Rect(x, base - sw, sw, sw), robotColour(i).bgrScalar(), cv::FILLED);
-    std::string text = "robot " + std::to_string(i);
-    if (static_cast<std::size_t>(i) < suffix.size() && !suffix[i].empty()) text += " " + suffix[i];
-    cv::putText(image, text, cv::Point(x + sw + 4, base), kFont, scale, colours::kBlack.bgrScalar(), 1, cv::LINE_AA);
-    x += sw + 4 + textWidth(text, scale) + row / 2 + 4;
+    cv::putText(image, texts[i], cv::Point(x + sw + 4, base), kFont, scale, colours::kBlack.bgrScalar(), 1, cv::LINE_AA);
+    x += sw + 4 + textWidth(texts[i], scale) + row / 2 + 4;
   }
   return x;
 }

@@ -346,3 +346,26 @@ TEST(RenderClouds, TwoSavedCloudsInTheirPaletteColoursWhereProjected) {
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 1);
   fs::remove_all(dir);
 }
+
+// A team's legend fits its image: at 6 robots with flown distances the long form ("robot i
+// (130.0 m)") is wider than 800 px, and the last robot's swatch used to fall off the edge.
+TEST(RobotLegend, EveryRobotFitsTheImage) {
+  for (int team : {2, 6, 16}) {
+    SCOPED_TRACE(team);
+    cv::Mat img(40, 800, CV_8UC3, cv::Scalar(255, 255, 255));
+    const std::vector<std::string> suffix(team, "(130.0 m)");
+    const int end = drawRobotLegendRow(img, team, cv::Point(6, 4), 0.55, suffix);
+    EXPECT_LE(end, img.cols);
+    for (int robot = 0; robot < team; ++robot) {
+      const cv::Scalar c = robotColour(robot).bgrScalar();
+      const cv::Vec3b want(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
+      bool found = false;
+      for (int y = 0; y < img.rows && !found; ++y)
+        for (int x = 0; x < img.cols && !found; ++x) found = img.at<cv::Vec3b>(y, x) == want;
+      EXPECT_TRUE(found) << "robot " << robot << "'s swatch is not in the image";
+    }
+  }
+  cv::Mat wide(40, 800, CV_8UC3, cv::Scalar(255, 255, 255));
+  EXPECT_LT(drawRobotLegendRow(wide, 2, cv::Point(6, 4), 0.55, {"(1.0 m)", "(2.0 m)"}), 400)
+      << "a row that fits keeps its size";
+}

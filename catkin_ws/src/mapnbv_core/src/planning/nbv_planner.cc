@@ -27,10 +27,11 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   r.get("fallback", &c.fallback);
   r.get("fallback_min_gain", &c.fallback_min_gain);
   r.checkRange("fallback_min_gain", c.fallback_min_gain, 0.0, 1.0);
+  r.get("fallback_after_claims", &c.fallback_after_claims);
   r.get("min_gain_ratio", &c.min_gain_ratio);
   r.get("refute_unseen", &c.refute_unseen);
   r.checkRange("min_gain_ratio", c.min_gain_ratio, 0.0, 1.0);
-  r.checkOneOf("fallback", c.fallback, {"none", "far_side", "principal_symmetry", "mirror"});
+  r.checkOneOf("fallback", c.fallback, fallbackTypes());
   ConfigReader cand = r.child("candidates");
   c.candidates = CandidateViewConfig::fromConfig(cand);
   cand.rejectUnknownKeys();
@@ -49,6 +50,11 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   r.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
   c.visibility.point_spacing = c.voxel_size;
   return c;
+}
+
+const std::vector<std::string>& NbvPlannerConfig::fallbackTypes() {
+  static const std::vector<std::string> types{"none", "far_side", "principal_symmetry", "mirror"};
+  return types;
 }
 
 std::string NbvDecision::describe() const {
@@ -227,10 +233,11 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
   const PointCloud predicted = withoutRefuted(predicted_in, refuted.get());
   PreparedDecision p = prepareCandidates(current_pose, observed, predicted, occupancy, &claim_free);
   p.refuted = refuted;
+  p.claim_free_fallback = fallbackReason(claim_free, observed);
   // Claims only take gain away: a claim-free decision that needs the fallback means every
-  // decision of this round does.
+  // decision of this round does. Claims alone need it only with fallback_after_claims.
   if (config_.fallback != "none" && !observed.empty() &&
-      (claims_expected || !fallbackReason(claim_free, observed).empty()))
+      ((claims_expected && config_.fallback_after_claims) || !p.claim_free_fallback.empty()))
     p.fallback = std::make_shared<const PreparedDecision>(
         prepareCandidates(current_pose, observed,
                           withoutRefuted(fallbackPrediction(observed, current_pose), refuted.get()), occupancy));
@@ -302,7 +309,8 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
   NbvDecision d = select(prepared, lower_id_claims);
   double prepare_ms = prepared.prepare_ms;
   const PreparedDecision* worth = &prepared;  // what the decision was made on
-  const std::string why = fallbackReason(d, observed);
+  std::string why = fallbackReason(d, observed);
+  if (!config_.fallback_after_claims && prepared.claim_free_fallback.empty()) why.clear();  // the claims' doing
   PreparedDecision late;
   if (!why.empty() && config_.fallback != "none" && !observed.empty()) {
     // Prepared before the claims where they were expected; otherwise here, after them.

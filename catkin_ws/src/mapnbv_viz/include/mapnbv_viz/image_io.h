@@ -25,7 +25,9 @@ int textRowHeight(double scale);
 void drawTextLines(cv::Mat& image, const std::vector<std::string>& lines, cv::Point top_left,
                    const Rgb& colour = colours::kBlack, double scale = 0.55, bool box = false);
 // One row from `top_left`: per robot a swatch in its palette colour and "robot i" (plus " " +
-// suffix[i] when given). Returns the x just after the row.
+// suffix[i] when given); a row wider than the image says "r<i>", shrinks its text and at last
+// drops the suffixes to fit.
+// Returns the x just after the row.
 int drawRobotLegendRow(cv::Mat& image, int team_size, cv::Point top_left, double scale,
                        const std::vector<std::string>& suffix = {});
 // One row from `top_left`: "candidate gain 0 [viridis bar] max_gain", then a grey swatch for

@@ -86,6 +86,11 @@ struct NbvPlannerConfig {
   bool discard_free_space_predictions = true;
   std::string fallback = "far_side";            // none | far_side | principal_symmetry | mirror
   double fallback_min_gain = 0.01;              // x observed voxels: a smaller best gain is no gain
+  // false: the fallback only where the claim-free decision needs it (the prediction is what
+  // fails). Where only the lower IDs' claims leave a robot no gain, the prediction is covered
+  // by the team this round: flying to the far side of its own observation then costs distance
+  // for surface the next round's prediction will place anyway. true: either (before 2026-12).
+  bool fallback_after_claims = true;
   double min_gain_ratio = 0.0;                  // x predicted surface voxels: less is not worth a flight
   // Predicted voxels that a view the robot took was to see, and that its observation does not
   // hold within one voxel after the capture, are refuted by looking (as known-free space
@@ -93,9 +98,11 @@ struct NbvPlannerConfig {
   bool refute_unseen = false;
 
   // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads,
-  // discard_free_space_predictions, fallback, fallback_min_gain, min_gain_ratio, refute_unseen and the sub-maps
+  // discard_free_space_predictions, fallback, fallback_min_gain, fallback_after_claims, min_gain_ratio,
+  // refute_unseen and the sub-maps
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
+  static const std::vector<std::string>& fallbackTypes();  // the values `fallback` takes
 };
 
 struct CandidateEvaluation {
@@ -154,6 +161,8 @@ struct PreparedDecision {
   std::vector<PathQuery> paths;
   // The same for the fallback prediction (null: prepared after the claims, if they need it).
   std::shared_ptr<const PreparedDecision> fallback;
+  // Why the decision without claims calls for the fallback (empty: it does not).
+  std::string claim_free_fallback;
   double prepare_ms = 0.0;
 };
 

@@ -45,8 +45,8 @@ struct TeamStrategyConfig {
   std::uint64_t seed = 1;                // random strategy
 
   // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
-  // candidates sub-map replacing the planner's: candidate_views.h), min_gain_ratio and
-  // refute_unseen (replacing the planner's). The planner and predictor
+  // candidates sub-map replacing the planner's: candidate_views.h), min_gain_ratio,
+  // refute_unseen, fallback, fallback_min_gain and fallback_after_claims (replacing the planner's). The planner and predictor
   // come from their own YAML files (read them first); the caller rejects unknown keys.
   void readStrategyKeys(ConfigReader& reader);
 };

@@ -16,10 +16,15 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
     planner.candidates = CandidateViewConfig::fromConfig(v);
     v.rejectUnknownKeys();
   }
-  // The planner's worth-a-flight keys, for experiments that compare them (nbv_planner.h).
+  // The planner's worth-a-flight and fallback keys, for experiments that compare them (nbv_planner.h).
   r.get("min_gain_ratio", &planner.min_gain_ratio);
   r.checkRange("min_gain_ratio", planner.min_gain_ratio, 0.0, 1.0);
   r.get("refute_unseen", &planner.refute_unseen);
+  r.get("fallback", &planner.fallback);
+  r.checkOneOf("fallback", planner.fallback, NbvPlannerConfig::fallbackTypes());
+  r.get("fallback_min_gain", &planner.fallback_min_gain);
+  r.checkRange("fallback_min_gain", planner.fallback_min_gain, 0.0, 1.0);
+  r.get("fallback_after_claims", &planner.fallback_after_claims);
   const auto known = TeamStrategy::types();
   r.checkOneOf("type", type, known);
 }
