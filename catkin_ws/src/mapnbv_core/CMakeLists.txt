@@ -43,6 +43,7 @@ set(CORE_SOURCES
   src/mapping/observation_fusion.cc
   src/planning/candidate_views.cc
   src/planning/communication_graph.cc
+  src/planning/subgraph_membership.cc
   src/planning/visibility.cc
   src/planning/path_planner.cc
   src/planning/nbv_planner.cc
@@ -110,7 +111,7 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
-  test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth)
+  test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth test_communication)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

@@ -9,7 +9,6 @@
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/planning/candidate_views.h"
-#include "mapnbv/planning/communication_graph.h"
 #include "mapnbv/planning/novelty.h"
 
 using namespace mapnbv;
@@ -45,49 +44,6 @@ TEST(CandidateViews, ThreeRingsOfTwelveFacingTheCentre) {
   const double a1 = std::atan2(views[1].position.y(), views[1].position.x());
   EXPECT_NEAR(wrapAngle(a1 - a0), M_PI / 6, 1e-9);
   EXPECT_THROW(generateCandidateViews({}, CandidateViewConfig{}), InputError);
-}
-
-TEST(CommunicationGraph, ComponentsAreMultiHopAndOrderedById) {
-  // 0 - 1 - 2 chain (each 8 m apart, range 10), 3 far away, 4 near 3.
-  const std::vector<Eigen::Vector3d> p = {{0, 0, 0}, {8, 0, 0}, {16, 0, 0}, {100, 0, 0}, {105, 0, 0}};
-  const auto g = communicationSubgraphs(p, 10.0);
-  ASSERT_EQ(g.size(), 2u);
-  EXPECT_EQ(g[0], (std::vector<int>{0, 1, 2}));  // 0 and 2 are 16 m apart: linked through 1
-  EXPECT_EQ(g[1], (std::vector<int>{3, 4}));
-  EXPECT_EQ(lowerIdNeighbours(g, 2), (std::vector<int>{0, 1}));
-  EXPECT_TRUE(lowerIdNeighbours(g, 3).empty());  // lowest in its subgraph decides first
-  EXPECT_EQ(communicationSubgraphs(p, 1.0).size(), 5u);  // all alone: individual greedy
-  EXPECT_EQ(communicationSubgraphs(p, 0.0).size(), 1u);  // unlimited range
-}
-
-TEST(CommunicationGraph, ScheduledPartitionsCutLinksOnlyWhileActive) {
-  const std::vector<Eigen::Vector3d> p = {{0, 0, 0}, {8, 0, 0}, {16, 0, 0}, {24, 0, 0}};
-  CommunicationPartition split;  // 10 s <= t < 20 s: {0, 1} and {2, 3}
-  split.start = 10.0;
-  split.end = 20.0;
-  split.groups = {{0, 1}, {2, 3}};
-  CommunicationPartition silent;  // 15 s <= t < 30 s: robot 1 in no group, cut off
-  silent.start = 15.0;
-  silent.end = 30.0;
-  silent.groups = {{0, 2, 3}};
-  const std::vector<CommunicationPartition> faults = {split, silent};
-  EXPECT_EQ(communicationSubgraphs(p, 0.0, faults, 5.0).size(), 1u);  // before: all linked
-  auto g = communicationSubgraphs(p, 0.0, faults, 12.0);
-  ASSERT_EQ(g.size(), 2u);
-  EXPECT_EQ(g[0], (std::vector<int>{0, 1}));
-  EXPECT_EQ(g[1], (std::vector<int>{2, 3}));
-  g = communicationSubgraphs(p, 0.0, faults, 17.0);  // both: 0 | 1 | 2, 3
-  ASSERT_EQ(g.size(), 3u);
-  EXPECT_EQ(g[0], (std::vector<int>{0}));
-  EXPECT_EQ(g[1], (std::vector<int>{1}));
-  EXPECT_EQ(g[2], (std::vector<int>{2, 3}));
-  g = communicationSubgraphs(p, 0.0, faults, 25.0);  // robot 1 still silent; 0 - 2 - 3 rejoined
-  ASSERT_EQ(g.size(), 2u);
-  EXPECT_EQ(g[0], (std::vector<int>{0, 2, 3}));
-  EXPECT_EQ(communicationSubgraphs(p, 0.0, faults, 30.0).size(), 1u);  // end is exclusive: back
-  // Partitions never add links the range does not give.
-  EXPECT_EQ(communicationSubgraphs(p, 9.0, faults, 5.0).size(), 1u);
-  EXPECT_EQ(communicationSubgraphs(p, 9.0, faults, 25.0), (std::vector<std::vector<int>>{{0}, {1}, {2, 3}}));
 }
 
 TEST(StoppingRule, NoveltyAboveTauStops) {
@@ -297,58 +253,6 @@ TEST(PathPlanner, AStartInUnknownSpaceNearTheObjectCanStillLeave) {
   EXPECT_NEAR(path->length, 5.2, 1e-6);
   // But a goal in unknown space near the object stays infeasible.
   EXPECT_FALSE(planner.plan(Eigen::Vector3d(-8, 0, 2), Eigen::Vector3d(-2.8, 1.5, 2)).has_value());
-}
-
-TEST(CommunicationGraph, PartitionsBeginAndEndOnWhatTheMissionDoes) {
-  // Robot 2 is cut off once it has decided round 1, until every robot has planned one round with
-  // the subgraph the cut implies ({0, 1} and {2}); a 60 s limit as well.
-  PartitionSpec cut;
-  cut.partition.groups = {{0, 1}};
-  cut.start_after = {2, 1};
-  cut.end_after_rounds_apart = 1;
-  cut.max_duration = 60.0;
-  PartitionSchedule s({cut}, 3);
-  ASSERT_TRUE(s.eventDriven());
-  const auto& p = s.partitions()[0];
-  for (int r = 0; r < 2; ++r)
-    for (int id = 0; id < 3; ++id) {
-      EXPECT_FALSE(p.active(10.0 * r + id));
-      const bool changed = s.onDecision(id, r, {0, 1, 2}, false, 10.0 * r + id);
-      EXPECT_EQ(changed, r == 1 && id == 2);
-    }
-  EXPECT_TRUE(p.active(12.5));
-  EXPECT_EQ(s.beganAtRounds(0), (std::vector<int>{1, 1, 1}));
-  // Round 2: robot 0 still counts robot 2 (its beacon not yet aged out), robot 1 already not.
-  EXPECT_FALSE(s.onDecision(0, 2, {0, 1, 2}, false, 20.0));
-  EXPECT_FALSE(s.onDecision(1, 2, {0, 1}, false, 21.0));
-  EXPECT_FALSE(s.onDecision(2, 2, {2}, false, 22.0));
-  EXPECT_TRUE(p.active(22.5));
-  EXPECT_TRUE(s.onDecision(0, 3, {0, 1}, false, 30.0));  // now everyone has planned apart
-  EXPECT_FALSE(p.active(30.0));
-  EXPECT_NEAR(p.end, 30.0, 1e-12);
-  EXPECT_EQ(s.endedAtRounds(0), (std::vector<int>{3, 2, 2}));
-  // The time limit, and a robot that stops counts as done.
-  PartitionSchedule limited({cut}, 3);
-  limited.onDecision(2, 1, {0, 1, 2}, false, 5.0);
-  EXPECT_FALSE(limited.update(64.0));
-  EXPECT_TRUE(limited.update(65.0));
-  EXPECT_FALSE(limited.partitions()[0].active(65.0));
-  PartitionSchedule stops({cut}, 3);
-  stops.onDecision(2, 1, {0, 1, 2}, false, 5.0);
-  stops.onDecision(0, 2, {0, 1}, false, 6.0);
-  stops.onDecision(1, 2, {0, 1}, false, 7.0);
-  EXPECT_TRUE(stops.onDecision(2, 2, {}, true, 8.0));
-  // Fixed times still work, and report the rounds at their edges.
-  PartitionSpec fixed;
-  fixed.partition = {10.0, 20.0, {{0, 1}}};
-  PartitionSchedule f({fixed}, 3);
-  EXPECT_FALSE(f.eventDriven());
-  f.onDecision(0, 0, {0, 1, 2}, false, 5.0);
-  EXPECT_TRUE(f.update(10.0));
-  EXPECT_EQ(f.beganAtRounds(0), (std::vector<int>{0, -1, -1}));
-  EXPECT_TRUE(f.partitions()[0].active(15.0));
-  EXPECT_TRUE(f.update(20.0));
-  EXPECT_FALSE(f.partitions()[0].active(20.0));
 }
 
 // A decision prepared before the claims arrive and completed after them is the decision made

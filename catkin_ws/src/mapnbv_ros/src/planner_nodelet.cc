@@ -50,6 +50,7 @@
 #include "mapnbv/planning/communication_graph.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/novelty.h"
+#include "mapnbv/planning/subgraph_membership.h"
 #include "mapnbv_ros/callback_thread.h"
 #include "mapnbv_ros/conversions.h"
 #include "mapnbv_ros/planner_messages.h"
@@ -72,11 +73,6 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
  private:
-  struct NeighbourInfo {
-    mapnbv_msgs::Beacon beacon;
-    ros::WallTime received;
-  };
-
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     try {
@@ -131,6 +127,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       // View spaces follow the team: its size is the roster's (candidate_views.h).
       if (!security.roster.empty()) config_.candidates.team_size = static_cast<int>(security.roster.size());
       planner_ = std::make_unique<mapnbv::NbvPlanner>(config_);
+      membership_ = std::make_unique<mapnbv::SubgraphMembership>(robot_id_, neighbour_timeout_);
       inbox_ = std::make_unique<TeamInbox>("planner " + std::to_string(robot_id_), robot_id_, security);
       if (!state_dir_.empty()) {
         store_ = std::make_unique<RobotStateStore>(state_dir_ + "/robot_" + std::to_string(robot_id_));
@@ -173,12 +170,13 @@ class PlannerNodelet : public nodelet::Nodelet {
       update([&] {
         auto& c = claims_[k];
         if (!c || m->round >= c->round) c = m;
-        if (absent_.erase(k)) NODELET_INFO("planner %d: robot %d claims again; back in the subgraph", robot_id_, k);
+        if (membership_->heardClaim(k)) NODELET_INFO("planner %d: robot %d claims again; back in the subgraph", robot_id_, k);
       });
     }));
     comm_subs_.push_back(comm.subscribe<mapnbv_msgs::Beacon>("inbox/beacons", 50, [this](const mapnbv_msgs::Beacon::ConstPtr& m) {
       if (static_cast<int>(m->robot_id) == robot_id_ || !inbox_->accept(*m, m->robot_id, "beacons")) return;
-      update([&] { neighbours_[static_cast<int>(m->robot_id)] = {*m, ros::WallTime::now()}; });
+      const mapnbv::NeighbourBeacon b{static_cast<int>(m->round), static_cast<std::int64_t>(m->captures), m->active != 0};
+      update([&] { membership_->heardBeacon(static_cast<int>(m->robot_id), b); });
     }));
     beacon_timer_ = comm.createWallTimer(ros::WallDuration(beacon_period_), [this](const ros::WallTimerEvent&) { sendBeacon(); });
     running_ = true;
@@ -218,27 +216,11 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   // Subgraph members this round: self plus robots whose beacons are fresh (sorted by id).
-  std::vector<int> subgraph() const {
-    std::vector<int> m{robot_id_};
-    for (const auto& kv : neighbours_)
-      if (inRange(kv.first)) m.push_back(kv.first);
-    std::sort(m.begin(), m.end());
-    return m;
-  }
-
-  bool inRange(int id) const {
-    if (id == robot_id_) return true;
-    if (absent_.count(id)) return false;
-    auto it = neighbours_.find(id);
-    return it != neighbours_.end() && (ros::WallTime::now() - it->second.received).toSec() <= neighbour_timeout_;
-  }
-
+  std::vector<int> subgraph() const { return membership_->members(); }
+  bool inRange(int id) const { return membership_->inRange(id); }
   // A member whose beacons stop while we wait for it has left the subgraph: it is not waited
   // for any longer, and the round is planned without it (as if it had gone before the round).
-  void dropSilent(std::vector<int>* members) const {
-    members->erase(std::remove_if(members->begin(), members->end(), [this](int k) { return !inRange(k); }),
-                   members->end());
-  }
+  void dropSilent(std::vector<int>* members) const { membership_->dropSilent(members); }
 
   void sendBeacon() {
     mapnbv_msgs::Beacon b;
@@ -307,7 +289,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       std::vector<int> members = subgraph();
       auto missing = [&](int k) {  // a member in range whose round-t capture is not fused yet
         if (k == robot_id_ || !inRange(k)) return false;
-        const mapnbv_msgs::Beacon& b = neighbours_.at(k).beacon;
+        const mapnbv::NeighbourBeacon& b = *membership_->beacon(k);  // in range: heard
         return capturesUpToLatest(k) < (b.active ? expected : std::min<std::int64_t>(expected, b.captures));
       };
       const bool all_in = waitFor(l, neighbour_observation_timeout_,
@@ -358,9 +340,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         continue;
       }
       // Lower IDs that will claim first: the fallback is then prepared while waiting for them.
-      const bool claims_expected = std::any_of(members.begin(), members.end(), [&](int k) {
-        return k < robot_id_ && neighbours_.count(k) && neighbours_.at(k).beacon.active;
-      });
+      const bool claims_expected = !membership_->activeNeighbours(members, true).empty();
       l.unlock();
       bool ok = true;
       std::unique_ptr<mapnbv::SceneOccupancy> occupancy;  // outlives `prepared`, which points to it
@@ -388,9 +368,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       }
       l.lock();
       // Claims of the lower-ID, still active members for this round.
-      std::vector<int> lower;
-      for (int k : members)
-        if (k < robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) lower.push_back(k);
+      std::vector<int> lower = membership_->activeNeighbours(members, true);
       // In a subgraph that formed from robots at different rounds, a neighbour's decision for
       // this round or a later one is its current intention: use its newest such claim.
       const int round = static_cast<int>(round_);
@@ -416,7 +394,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (!claim) {
           missed.push_back(k);
           ++timeouts_.claims;
-          absent_.insert(k);
+          membership_->markAbsent(k);
           NODELET_WARN("planner %d: no claim of robot %d for round >= %d within %.1f s; skipped, and not waited for "
                        "again until it claims", robot_id_, k, round, claim_timeout_);
           continue;
@@ -454,16 +432,14 @@ class PlannerNodelet : public nodelet::Nodelet {
       // Round barrier: move only once the higher-ID members have decided this round too, so
       // none of them plans on an observation from our next round (synchronous rounds, as in
       // the paper; it costs no simulated time, and at most claim_timeout of wall time).
-      std::vector<int> higher;
-      for (int k : members)
-        if (k > robot_id_ && neighbours_.count(k) && neighbours_[k].beacon.active) higher.push_back(k);
+      const std::vector<int> higher = membership_->activeNeighbours(members, false);
       if (!waitFor(l, claim_timeout_, [&] { return std::none_of(higher.begin(), higher.end(), undecided); }) &&
           running_ && ros::ok()) {
         ++timeouts_.barrier;
         std::string late;
         for (int k : higher)
           if (undecided(k)) {
-            absent_.insert(k);
+            membership_->markAbsent(k);
             late += (late.empty() ? "" : ", ") + std::to_string(k);
           }
         NODELET_WARN("planner %d: robot(s) %s did not decide round %d within %.1f s; moving on, and not waiting for "
@@ -561,7 +537,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     s.timeouts_path = timeouts_.path;
     s.timeouts_recapture = timeouts_.recapture;
     s.inbox = inbox_->counts();
-    s.absent.assign(absent_.begin(), absent_.end());
+    s.absent.assign(membership_->absent().begin(), membership_->absent().end());
     if (d) {
       fillDecision(*d, &s);
       s.claim_wait_ms = claim_wait_ms_;
@@ -628,9 +604,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   sensor_msgs::PointCloud2::ConstPtr fused_, predicted_;
   mapnbv_msgs::OctomapBinary::ConstPtr octomap_;
   std::map<int, mapnbv_msgs::Claim::ConstPtr> claims_;  // each member's newest claim
-  std::set<int> absent_;  // beacon, but missed a claim or the barrier: out until it claims again
   std::unique_ptr<TeamInbox> inbox_;
-  std::map<int, NeighbourInfo> neighbours_;
+  std::unique_ptr<mapnbv::SubgraphMembership> membership_;  // beacons heard, absences
 };
 
 }  // namespace mapnbv_ros
