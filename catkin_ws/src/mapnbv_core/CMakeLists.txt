@@ -45,6 +45,7 @@ set(CORE_SOURCES
   src/planning/communication_graph.cc
   src/planning/subgraph_membership.cc
   src/planning/visibility.cc
+  src/planning/surfel_visibility.cc
   src/planning/path_planner.cc
   src/planning/nbv_planner.cc
   src/planning/view_assignment.cc
@@ -111,7 +112,8 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 # gtests: one binary per area, test/test_<area>.cc
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
-  test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth test_communication)
+  test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth test_communication
+  test_visibility)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

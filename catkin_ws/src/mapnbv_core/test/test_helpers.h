@@ -9,10 +9,22 @@
 #include <system_error>
 #include <vector>
 
+#include "mapnbv/common/types.h"
 #include "mapnbv/sim/mesh.h"
 
 namespace mapnbv {
 namespace test {
+
+// n points evenly spread over a sphere of radius r about c (Fibonacci lattice).
+inline PointCloud fibonacciSphere(int n, float r, const Eigen::Vector3f& c = Eigen::Vector3f::Zero()) {
+  PointCloud pts;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, rr = std::sqrt(1.0 - z * z);
+    pts.emplace_back(c + r * Eigen::Vector3f(rr * std::cos(golden * i), rr * std::sin(golden * i), z));
+  }
+  return pts;
+}
 
 // Axis-aligned box [lo, hi], outward (counter-clockwise) faces.
 inline TriangleMesh box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {

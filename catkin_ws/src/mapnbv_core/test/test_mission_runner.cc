@@ -7,6 +7,7 @@
 #include "mapnbv/common/registry.h"
 
 #include "mapnbv/evaluation/mission_runner.h"
+#include "mapnbv/planning/visibility.h"
 #include "mapnbv/sim/mesh_io.h"
 #include "test_helpers.h"
 
@@ -77,6 +78,23 @@ TEST(MissionRunner, SameSeedSameMission) {
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].view_index, b[i].view_index);
     EXPECT_EQ(a[i].gain, b[i].gain);
+  }
+}
+
+// Every visibility method plans a whole mission, the same one twice for a seed (the views are
+// evaluated in parallel; the answer must not depend on it). HPR's missions take ~10x longer
+// here; the batch-evaluator and ROS scenarios run it (the paper profile's default).
+TEST(MissionRunner, EveryVisibilityMethodPlansAMissionTheSameTwice) {
+  for (const std::string& type : Registry<VisibilityEstimator>::types()) {
+    if (type == "hpr") continue;
+    MissionConfig c = boxMission("runner_vis_" + type);
+    c.strategy.planner.visibility.type = type;
+    const auto a = MissionRunner(c).run();
+    ASSERT_FALSE(a.empty()) << type;
+    EXPECT_GT(a.back().team.coverage, a.front().team.coverage) << type;
+    const auto b = MissionRunner(c).run();
+    ASSERT_EQ(a.size(), b.size()) << type;
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].gain, b[i].gain) << type << " record " << i;
   }
 }
 

@@ -71,64 +71,19 @@ TEST(StoppingRule, ReadNamesTheKeyThatIsOutOfRange) {
 
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/planning/path_planner.h"
-#include "mapnbv/planning/visibility.h"
+#include "test_helpers.h"
+
+using test::fibonacciSphere;
 
 namespace {
-PointCloud fibonacciSphere(int n, float r, const Eigen::Vector3f& c = Eigen::Vector3f::Zero()) {
-  PointCloud pts;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double z = 1.0 - 2.0 * (i + 0.5) / n, rr = std::sqrt(1.0 - z * z);
-    pts.emplace_back(c + r * Eigen::Vector3f(rr * std::cos(golden * i), rr * std::sin(golden * i), z));
-  }
-  return pts;
-}
-Transform cameraAt(const Eigen::Vector3d& p, const Eigen::Vector3d& target) {
-  Transform t = poseFromXYZYaw(p, yawFacing(p, target));
-  t.linear() = t.linear() * opticalToBodyRotation();
-  return t;
+// The points with x above `x`: the cap of a sphere already observed.
+PointCloud capBeyondX(const PointCloud& points, float x) {
+  PointCloud out;
+  for (const auto& p : points)
+    if (p.x() > x) out.push_back(p);
+  return out;
 }
 }  // namespace
-
-TEST(Visibility, HprOnASphereSeesTheExpectedCap) {
-  // From distance D the visible cap of a sphere of radius r has area fraction (1 - r/D) / 2.
-  const PointCloud sphere = fibonacciSphere(4000, 1.0f);
-  std::vector<int> all(sphere.size());
-  std::iota(all.begin(), all.end(), 0);
-  for (double D : {1.2, 1.5, 2.0, 4.0, 10.0}) {
-    const auto vis = hiddenPointRemoval(sphere, all, Eigen::Vector3d(D, 0, 0), VisibilityConfig{}.hpr_radius_exponent);
-    const double expected = 0.5 * (1.0 - 1.0 / D);
-    EXPECT_NEAR(static_cast<double>(vis.size()) / sphere.size(), expected, 0.03) << "D = " << D;
-    int beyond_horizon = 0;
-    for (int i : vis) beyond_horizon += sphere[i].x() < 1.0 / D - 0.1;
-    EXPECT_LT(beyond_horizon, 0.02 * sphere.size()) << "D = " << D;
-  }
-}
-
-TEST(Visibility, HprAndZBufferAgreeOnAnOccludedSphere) {
-  // Two spheres in a row: the far one is mostly hidden behind the near one.
-  PointCloud pts = fibonacciSphere(3000, 1.0f, {3, 0, 0});
-  const PointCloud far = fibonacciSphere(3000, 1.0f, {6, 0, 0});
-  pts.insert(pts.end(), far.begin(), far.end());
-  const CameraModel cam = CameraModel::fromHorizontalFov(320, 240, M_PI / 2, 0.1, 50);
-  const Transform T = cameraAt({0, 0, 0}, {1, 0, 0});
-  VisibilityConfig hc, zc;
-  zc.type = "zbuffer";
-  zc.zbuffer_scale = 0.5;
-  zc.point_spacing = 0.08;
-  const auto h = VisibilityEstimator::create(hc)->visible(pts, cam, T);
-  const auto z = VisibilityEstimator::create(zc)->visible(pts, cam, T);
-  auto far_count = [](const std::vector<int>& v) { return std::count_if(v.begin(), v.end(), [](int i) { return i >= 3000; }); };
-  EXPECT_LT(far_count(h), 150);  // only a thin rim of the far sphere shows
-  EXPECT_LT(far_count(z), 150);
-  std::vector<int> inter;
-  std::set_intersection(h.begin(), h.end(), z.begin(), z.end(), std::back_inserter(inter));
-  const double agreement = 2.0 * inter.size() / (h.size() + z.size());
-  EXPECT_GT(agreement, 0.8) << "hpr " << h.size() << " zbuffer " << z.size() << " both " << inter.size();
-  VisibilityConfig bad;
-  bad.type = "raytrace";
-  EXPECT_THROW(VisibilityEstimator::create(bad), InputError);
-}
 
 namespace {
 NbvPlannerConfig smallPlannerConfig() {
@@ -262,9 +217,7 @@ TEST(NbvSelection, PreparedBeforeTheClaimsDecidesAsWithThem) {
   NbvPlanner planner(smallPlannerConfig());
   const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
   const Transform here = views[3].pose();
-  PointCloud observed;  // a cap already seen
-  for (const auto& p : predicted)
-    if (p.x() > 0.6f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, 0.6f);  // a cap already seen
   const PreparedDecision prepared = planner.prepare(here, observed, predicted, nullptr);
   ASSERT_EQ(prepared.candidates.size(), views.size());
   const auto fresh = planner.evaluateGains(views, observed, predicted, {});
@@ -351,9 +304,7 @@ TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
   const SceneOccupancy occ = sphereSeenFromAround(predicted);
   const auto views = generateCandidateViews(predicted, CandidateViewConfig{});
   const Transform here = views[0].pose();
-  PointCloud observed;
-  for (const auto& p : predicted)
-    if (p.x() > 0.6f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, 0.6f);
   const PreparedDecision prepared = planner.prepare(here, observed, predicted, &occ);
   ASSERT_EQ(prepared.paths.size(), views.size());
   const auto known = std::count_if(prepared.paths.begin(), prepared.paths.end(), [](const PathQuery& q) { return q.known; });
@@ -394,9 +345,7 @@ TEST(NbvSelection, PreparedPathsDecideAsPlanningAfterTheClaims) {
 TEST(NbvSelection, FallbackPreparedBeforeTheClaimsDecidesTheSame) {
   const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 2});
   const SceneOccupancy occ = sphereSeenFromAround(predicted);
-  PointCloud observed;
-  for (const auto& p : predicted)
-    if (p.x() > 0.6f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, 0.6f);
   for (const std::string distance : {"euclidean", "path"}) {
     SCOPED_TRACE(distance);
     NbvPlannerConfig cfg = smallPlannerConfig();
@@ -441,9 +390,7 @@ TEST(NbvSelection, FallbackPreparedBeforeTheClaimsDecidesTheSame) {
 // for them; a claim-free decision that needs the fallback still gets it.
 TEST(NbvSelection, FallbackOnlyWhereThePredictionFailsWithoutAfterClaims) {
   const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 2});
-  PointCloud observed;
-  for (const auto& p : predicted)
-    if (p.x() > 0.6f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, 0.6f);
   NbvPlannerConfig cfg = smallPlannerConfig();
   cfg.distance = "euclidean";
   cfg.fallback_after_claims = false;
@@ -500,9 +447,7 @@ TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
 // next to observed ones (a point a fraction of a voxel off the observed surface).
 TEST(NbvSelection, MinGainRatioHoldsForCrumbs) {
   const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
-  PointCloud observed;  // all but the cap behind x = -0.8
-  for (const auto& p : predicted)
-    if (p.x() > -0.8f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, -0.8f);  // all but the cap behind x = -0.8
   NbvPlannerConfig cfg = smallPlannerConfig();
   cfg.fallback = "none";
   const Transform here = generateCandidateViews(predicted, cfg.candidates)[0].pose();
@@ -549,9 +494,7 @@ TEST(NbvSelection, MinGainRatioHoldsForCrumbs) {
 // the prediction loses it, so no view promises it again.
 TEST(NbvSelection, WhatAViewTakenDidNotShowIsRefuted) {
   const PointCloud predicted = fibonacciSphere(3000, 1.0f, {0, 0, 1});
-  PointCloud observed;
-  for (const auto& p : predicted)
-    if (p.x() > 0.0f) observed.push_back(p);
+  const PointCloud observed = capBeyondX(predicted, 0.0f);
   NbvPlannerConfig cfg = smallPlannerConfig();
   cfg.fallback = "none";
   cfg.refute_unseen = true;

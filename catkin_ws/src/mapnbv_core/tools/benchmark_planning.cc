@@ -1,20 +1,25 @@
 // Benchmark (prints figures, asserts nothing): one MAP-NBV planning step with k = 36 candidate
-// views and a 16k-point predicted cloud, hidden point removal vs z-buffer visibility (time and
-// how often they agree), and RRT-Connect time per query through an OctoMap of the object.
+// views and a 16k-point predicted cloud, visibility by hidden point removal, z-buffer and surfels
+// (time, precision and recall against exact ray casting of the mesh), and RRT-Connect time per
+// query through an OctoMap of the object.
 //   mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]
-//                             [--hpr-exponent 1.5] [--zbuffer-scale 0.25]
+//                             [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9]
+//                             [--surfel-neighbours 6] [--surfel-own-surface 0,0.25]
+//                             [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels]
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <numeric>
 #include <string>
 #include <vector>
 
 #include "benchmark_scene.h"
 #include "mapnbv/common/command_line.h"
+#include "mapnbv/common/registry.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/scene_occupancy.h"
 #include "mapnbv/planning/nbv_planner.h"
@@ -28,10 +33,29 @@ using namespace mapnbv;
 namespace {
 const char* kUsage =
     "usage: mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]\n"
-    "  [--hpr-exponent 1.5] [--zbuffer-scale 0.25]\n"
-    "One MAP-NBV planning step: visibility by HPR and z-buffer, RRT-Connect queries (prints figures).\n";
+    "  [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9] [--surfel-neighbours 6]\n"
+    "  [--surfel-own-surface 0,0.25]\n"
+    "  [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels]\n"
+    "One MAP-NBV planning step: visibility by HPR, z-buffer and surfels, RRT-Connect queries (prints figures).\n";
 }  // namespace
 using Clock = std::chrono::steady_clock;
+
+static bool isRegistered(const std::string& type) {
+  const auto known = Registry<VisibilityEstimator>::types();
+  return std::find(known.begin(), known.end(), type) != known.end();
+}
+
+// "a,b,c" -> {a, b, c} (empty: none; unknown names fail where the estimator is created).
+static std::vector<std::string> splitMethods(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
 
 static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 static double median(std::vector<double> v) {
@@ -42,7 +66,13 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   std::string mesh_path = MAPNBV_DEFAULT_MESH;
   int points = 16384, runs = 10, threads = 2;
-  double hpr_exponent = VisibilityConfig{}.hpr_radius_exponent, zbuffer_scale = VisibilityConfig{}.zbuffer_scale;
+  const VisibilityConfig defaults;
+  double hpr_exponent = defaults.hpr_radius_exponent, zbuffer_scale = defaults.zbuffer_scale;
+  double surfel_radius_scale = defaults.surfel_radius_scale;
+  int surfel_neighbours = defaults.surfel_neighbours;
+  double own_distance = defaults.surfel_own_surface_distance, own_height = defaults.surfel_own_surface_height;
+  std::vector<std::string> names = {"hpr", "zbuffer", "surfels"};
+  double truth_tolerance = 0.05;  // m: a point is visible when the mesh's first hit is this close to it
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {
     if (p.flag() == "--mesh") mesh_path = p.value();
@@ -51,6 +81,21 @@ int main(int argc, char** argv) {
     else if (p.flag() == "--threads") threads = p.intIn(1, 256);
     else if (p.flag() == "--hpr-exponent") hpr_exponent = p.doubleIn(0.0, 100.0);
     else if (p.flag() == "--zbuffer-scale") zbuffer_scale = p.doubleIn(1e-3, 100.0);
+    else if (p.flag() == "--surfel-radius-scale") surfel_radius_scale = p.doubleIn(0.1, 4.0);
+    else if (p.flag() == "--surfel-neighbours") surfel_neighbours = p.intIn(3, 32);
+    else if (p.flag() == "--surfel-own-surface") {  // distance,height (x point spacing)
+      const auto v = splitMethods(p.value());
+      if (v.size() != 2) p.fail("--surfel-own-surface: expected DISTANCE,HEIGHT");
+      own_distance = std::stod(v[0]);
+      own_height = std::stod(v[1]);
+    }
+    else if (p.flag() == "--truth-tolerance") truth_tolerance = p.doubleIn(0.0, 10.0);
+    else if (p.flag() == "--methods") {
+      names = splitMethods(p.value());
+      for (const auto& n : names)
+        if (!isRegistered(n)) p.fail("--methods: unknown visibility type " + n);
+      if (names.empty()) p.fail("--methods: expected a comma-separated list of visibility types");
+    }
     else p.unknown();
   }
   omp_set_num_threads(threads);
@@ -60,6 +105,10 @@ int main(int argc, char** argv) {
   cfg.threads = threads;
   cfg.visibility.hpr_radius_exponent = hpr_exponent;
   cfg.visibility.zbuffer_scale = zbuffer_scale;
+  cfg.visibility.surfel_radius_scale = surfel_radius_scale;
+  cfg.visibility.surfel_neighbours = surfel_neighbours;
+  cfg.visibility.surfel_own_surface_distance = own_distance;
+  cfg.visibility.surfel_own_surface_height = own_height;
   const CameraModel cam = CameraModel::fromConfig(cfg.camera);
   BenchmarkScene scene;
   makeBenchmarkScene(mesh_path, points, cfg, threads, &scene);
@@ -71,44 +120,34 @@ int main(int argc, char** argv) {
   std::printf("scene: %s at 20 m, %zu predicted points, %zu observed voxels, %zu candidates, %d threads\n",
               mesh_path.c_str(), predicted.size(), observed.size(), views.size(), threads);
 
-  // Visibility: time per candidate set and agreement between the two methods.
-  std::vector<std::vector<int>> visible[2];
-  const char* names[2] = {"hpr", "zbuffer"};
-  double vis_ms[2];
-  for (int m = 0; m < 2; ++m) {
+  // Visibility of every predicted point from every candidate: time, and agreement with the first method.
+  const int num_methods = static_cast<int>(names.size());
+  std::vector<std::vector<std::vector<int>>> visible(num_methods);
+  std::vector<double> vis_ms(num_methods);
+  std::vector<Transform> poses;
+  for (const auto& v : views) {
+    Transform T = v.pose();
+    T.linear() = T.linear() * opticalToBodyRotation();
+    poses.push_back(T);
+  }
+  std::vector<int> all(predicted.size());
+  std::iota(all.begin(), all.end(), 0);
+  for (int m = 0; m < num_methods; ++m) {
     VisibilityConfig vc = cfg.visibility;
     vc.type = names[m];
     auto est = VisibilityEstimator::create(vc);
     std::vector<double> t;
     for (int r = 0; r < runs; ++r) {
-      visible[m].assign(views.size(), {});
       const auto t0 = Clock::now();
-#pragma omp parallel for schedule(dynamic, 1)
-      for (int k = 0; k < static_cast<int>(views.size()); ++k) {
-        Transform T = views[k].pose();
-        T.linear() = T.linear() * opticalToBodyRotation();
-        visible[m][k] = est->visible(predicted, cam, T);
-      }
+      visible[m] = est->visibleTargets(predicted, all, cam, poses, threads);
       t.push_back(ms(t0, Clock::now()));
     }
     vis_ms[m] = median(t);
   }
-  double dice_sum = 0.0, dice_min = 1.0;
-  for (size_t k = 0; k < views.size(); ++k) {
-    std::vector<int> inter;
-    std::set_intersection(visible[0][k].begin(), visible[0][k].end(), visible[1][k].begin(), visible[1][k].end(),
-                          std::back_inserter(inter));
-    const double n = visible[0][k].size() + visible[1][k].size();
-    const double dice = n > 0 ? 2.0 * inter.size() / n : 1.0;
-    dice_sum += dice;
-    dice_min = std::min(dice_min, dice);
-  }
-  std::printf("visibility of %zu candidates: hpr median %.1f ms, zbuffer median %.1f ms\n", views.size(), vis_ms[0], vis_ms[1]);
   // Reference: exact visibility of each predicted (surface) point by ray casting the mesh.
-  double precision[2] = {0, 0}, recall[2] = {0, 0};
+  std::vector<double> precision(num_methods, 0.0), recall(num_methods, 0.0), dice(num_methods, 0.0);
   for (size_t k = 0; k < views.size(); ++k) {
-    Transform T = views[k].pose();
-    T.linear() = T.linear() * opticalToBodyRotation();
+    const Transform& T = poses[k];
     const std::vector<int> in_view = pointsInView(predicted, cam, T);
     std::vector<Eigen::Vector3f> origins(in_view.size(), T.translation().cast<float>()), dirs;
     for (int i : in_view) dirs.push_back(predicted[i] - T.translation().cast<float>());
@@ -116,21 +155,27 @@ int main(int argc, char** argv) {
     rc.castRays(origins, dirs, 2.f, &hits);
     std::vector<int> truth;
     for (size_t j = 0; j < in_view.size(); ++j)
-      if (hits[j].distance >= 1.f - 0.05f / dirs[j].norm()) truth.push_back(in_view[j]);  // first hit is the point
-    for (int m = 0; m < 2; ++m) {
-      std::vector<int> inter;
+      if (hits[j].distance >= 1.f - truth_tolerance / dirs[j].norm()) truth.push_back(in_view[j]);  // first hit is the point
+    for (int m = 0; m < num_methods; ++m) {
+      std::vector<int> inter, agree;
       std::set_intersection(visible[m][k].begin(), visible[m][k].end(), truth.begin(), truth.end(), std::back_inserter(inter));
       precision[m] += visible[m][k].empty() ? 1.0 : static_cast<double>(inter.size()) / visible[m][k].size();
       recall[m] += truth.empty() ? 1.0 : static_cast<double>(inter.size()) / truth.size();
+      std::set_intersection(visible[m][k].begin(), visible[m][k].end(), visible[0][k].begin(), visible[0][k].end(),
+                            std::back_inserter(agree));
+      const double both = visible[m][k].size() + visible[0][k].size();
+      dice[m] += both > 0 ? 2.0 * agree.size() / both : 1.0;
     }
   }
-  for (int m = 0; m < 2; ++m)
-    std::printf("  %-8s vs exact ray casting: precision %.3f, recall %.3f (mean over candidates)\n", names[m],
-                precision[m] / views.size(), recall[m] / views.size());
-  std::printf("agreement (Dice of visible sets per candidate): mean %.3f, min %.3f\n", dice_sum / views.size(), dice_min);
+  std::printf("visibility of %zu candidates x %zu points (median of %d runs; precision and recall against exact ray\n"
+              "casting of the mesh, first hit within %.2f m of the point, mean over candidates; Dice: agreement with %s):\n",
+              views.size(), predicted.size(), runs, truth_tolerance, names[0].c_str());
+  for (int m = 0; m < num_methods; ++m)
+    std::printf("  %-8s %7.1f ms  precision %.3f  recall %.3f  Dice %.3f\n", names[m].c_str(), vis_ms[m],
+                precision[m] / views.size(), recall[m] / views.size(), dice[m] / views.size());
 
   // Full planning step per robot (gains + selection) with Euclidean and path distances.
-  for (const std::string vis : {"hpr", "zbuffer"})
+  for (const std::string& vis : names)
     for (const std::string dist : {"euclidean", "path"}) {
       NbvPlannerConfig c = cfg;
       c.visibility.type = vis;

@@ -107,10 +107,19 @@ std::vector<CandidateEvaluation> NbvPlanner::visibleUnobserved(const std::vector
     surface.insert(predicted);
     *surface_voxels = surface.size();
   }
-  // Observed points occlude too: visibility runs on predicted + observed, gain counts predicted.
+  // Observed points occlude too: visibility runs on predicted + observed; gain counts the
+  // predicted points in voxels not observed yet, so only those need an answer.
   PointCloud all = predicted;
   all.insert(all.end(), observed.begin(), observed.end());
-  const int num_predicted = static_cast<int>(predicted.size());
+  std::vector<int> targets;
+  std::vector<VoxelKey> target_keys(predicted.size());
+  for (int i = 0; i < static_cast<int>(predicted.size()); ++i) {
+    target_keys[i] = observed_voxels.keyOf(predicted[i]);
+    if (!observed_voxels.containsKey(target_keys[i])) targets.push_back(i);
+  }
+  std::vector<Transform> poses;
+  for (const auto& v : views) poses.push_back(cameraPose(v));
+  const std::vector<std::vector<int>> visible = visibility_->visibleTargets(all, targets, camera_, poses, config_.threads);
 
   std::vector<CandidateEvaluation> out(views.size());
   const int n = static_cast<int>(views.size());
@@ -118,13 +127,8 @@ std::vector<CandidateEvaluation> NbvPlanner::visibleUnobserved(const std::vector
   for (int k = 0; k < n; ++k) {
     CandidateEvaluation& e = out[k];
     e.view = views[k];
-    const std::vector<int> vis = visibility_->visible(all, camera_, cameraPose(views[k]));
     std::unordered_set<VoxelKey, VoxelKeyHash> keys;
-    for (int i : vis) {
-      if (i >= num_predicted) continue;
-      const VoxelKey key = observed_voxels.keyOf(predicted[i]);
-      if (!observed_voxels.containsKey(key)) keys.insert(key);
-    }
+    for (int i : visible[k]) keys.insert(target_keys[i]);
     e.new_voxels.assign(keys.begin(), keys.end());
     // Sorted: the claim a robot broadcasts is then independent of hash order (determinism).
     std::sort(e.new_voxels.begin(), e.new_voxels.end(), [](const VoxelKey& a, const VoxelKey& b) {

@@ -4,8 +4,12 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -20,10 +24,18 @@ VisibilityConfig VisibilityConfig::fromConfig(ConfigReader& r) {
   r.get("hpr_radius_exponent", &c.hpr_radius_exponent);
   r.get("zbuffer_scale", &c.zbuffer_scale);
   r.get("zbuffer_tolerance", &c.zbuffer_tolerance);
+  r.get("surfel_radius_scale", &c.surfel_radius_scale);
+  r.get("surfel_neighbours", &c.surfel_neighbours);
+  r.get("surfel_own_surface_distance", &c.surfel_own_surface_distance);
+  r.get("surfel_own_surface_height", &c.surfel_own_surface_height);
   r.checkOneOf("type", c.type, Registry<VisibilityEstimator>::types());
   r.checkRange("hpr_radius_exponent", c.hpr_radius_exponent, 0.5, 8.0);
   r.checkRange("zbuffer_scale", c.zbuffer_scale, 0.01, 4.0);
   r.checkNonNegative("zbuffer_tolerance", c.zbuffer_tolerance);
+  r.checkRange("surfel_radius_scale", c.surfel_radius_scale, 0.1, 4.0);
+  r.checkRange("surfel_neighbours", c.surfel_neighbours, 3, 32);
+  r.checkRange("surfel_own_surface_distance", c.surfel_own_surface_distance, 0.0, 10.0);
+  r.checkRange("surfel_own_surface_height", c.surfel_own_surface_height, 0.0, 2.0);
   return c;
 }
 
@@ -151,6 +163,21 @@ MAPNBV_REGISTER(VisibilityEstimator, HprVisibility, "hpr");
 MAPNBV_REGISTER(VisibilityEstimator, ZBufferVisibility, "zbuffer");
 
 }  // namespace
+
+std::vector<std::vector<int>> VisibilityEstimator::visibleTargets(const PointCloud& points,
+                                                                  const std::vector<int>& targets,
+                                                                  const CameraModel& camera,
+                                                                  const std::vector<Transform>& T_world_cameras,
+                                                                  int threads) const {
+  std::vector<std::vector<int>> out(T_world_cameras.size());
+  const int n = static_cast<int>(T_world_cameras.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (int k = 0; k < n; ++k) {
+    const std::vector<int> vis = visible(points, camera, T_world_cameras[k]);  // sorted (both methods)
+    std::set_intersection(vis.begin(), vis.end(), targets.begin(), targets.end(), std::back_inserter(out[k]));
+  }
+  return out;
+}
 
 std::unique_ptr<VisibilityEstimator> VisibilityEstimator::create(const VisibilityConfig& config) {
   return Registry<VisibilityEstimator>::create(config.type, config, "visibility.type");
