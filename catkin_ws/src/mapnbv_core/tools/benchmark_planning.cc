@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iterator>
 #include <numeric>
@@ -45,8 +46,8 @@ static bool isRegistered(const std::string& type) {
   return std::find(known.begin(), known.end(), type) != known.end();
 }
 
-// "a,b,c" -> {a, b, c} (empty: none; unknown names fail where the estimator is created).
-static std::vector<std::string> splitMethods(const std::string& list) {
+// "a,b,c" -> {a, b, c} (empty items dropped).
+static std::vector<std::string> splitList(const std::string& list) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (start <= list.size()) {
@@ -84,14 +85,19 @@ int main(int argc, char** argv) {
     else if (p.flag() == "--surfel-radius-scale") surfel_radius_scale = p.doubleIn(0.1, 4.0);
     else if (p.flag() == "--surfel-neighbours") surfel_neighbours = p.intIn(3, 32);
     else if (p.flag() == "--surfel-own-surface") {  // distance,height (x point spacing)
-      const auto v = splitMethods(p.value());
-      if (v.size() != 2) p.fail("--surfel-own-surface: expected DISTANCE,HEIGHT");
-      own_distance = std::stod(v[0]);
-      own_height = std::stod(v[1]);
+      const auto v = splitList(p.value());
+      char* end0 = nullptr;
+      char* end1 = nullptr;
+      if (v.size() == 2) {
+        own_distance = std::strtod(v[0].c_str(), &end0);
+        own_height = std::strtod(v[1].c_str(), &end1);
+      }
+      if (v.size() != 2 || *end0 != '\0' || *end1 != '\0' || own_distance < 0 || own_height < 0)
+        p.fail("--surfel-own-surface: expected DISTANCE,HEIGHT (two numbers >= 0, x point spacing)");
     }
     else if (p.flag() == "--truth-tolerance") truth_tolerance = p.doubleIn(0.0, 10.0);
     else if (p.flag() == "--methods") {
-      names = splitMethods(p.value());
+      names = splitList(p.value());
       for (const auto& n : names)
         if (!isRegistered(n)) p.fail("--methods: unknown visibility type " + n);
       if (names.empty()) p.fail("--methods: expected a comma-separated list of visibility types");
