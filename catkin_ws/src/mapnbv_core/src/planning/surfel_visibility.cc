@@ -11,21 +11,11 @@
 #include <unordered_map>
 
 #include "mapnbv/common/registry.h"
+#include "mapnbv/mapping/voxel_cloud.h"
 #include "mapnbv/planning/visibility.h"
 
 namespace mapnbv {
 namespace {
-
-struct CellKey {
-  int x, y, z;
-  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct CellKeyHash {
-  std::size_t operator()(const CellKey& k) const {
-    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
-           (static_cast<std::size_t>(k.z) * 83492791u);
-  }
-};
 
 // One disc per point: radius (metres) and plane normal (unit; zero: a stray point, whose disc
 // faces the ray).
@@ -40,13 +30,10 @@ Surfels makeSurfels(const PointCloud& points, const VisibilityConfig& c, int thr
   const int n = static_cast<int>(points.size());
   const float spacing = static_cast<float>(c.point_spacing);
   const float cell = 1.5f * spacing, isolated = 3.0f * spacing, max_radius = 2.0f * spacing;
-  auto keyOf = [&](const Eigen::Vector3f& p) {
-    return CellKey{static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)),
-                   static_cast<int>(std::floor(p.z() / cell))};
-  };
-  std::unordered_map<CellKey, std::vector<int>, CellKeyHash> grid;
+  const VoxelCloud cells(cell);  // its voxel keys index the grid
+  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
   grid.reserve(n);
-  for (int i = 0; i < n; ++i) grid[keyOf(points[i])].push_back(i);
+  for (int i = 0; i < n; ++i) grid[cells.keyOf(points[i])].push_back(i);
   Surfels s;
   s.radius.assign(n, spacing);
   s.normal.assign(n, Eigen::Vector3f::Zero());
@@ -57,11 +44,11 @@ Surfels makeSurfels(const PointCloud& points, const VisibilityConfig& c, int thr
 #pragma omp for schedule(static)
   for (int i = 0; i < n; ++i) {
     near.clear();
-    const CellKey key = keyOf(points[i]);
+    const VoxelKey key = cells.keyOf(points[i]);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find(CellKey{key.x + dx, key.y + dy, key.z + dz});
+          const auto it = grid.find(VoxelKey(key.x() + dx, key.y() + dy, key.z() + dz));
           if (it == grid.end()) continue;
           for (int j : it->second)
             if (j != i) near.emplace_back((points[j] - points[i]).squaredNorm(), j);
