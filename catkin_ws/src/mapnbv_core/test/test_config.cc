@@ -4,6 +4,8 @@
 
 #include "mapnbv/common/config_reader.h"
 #include "mapnbv/planning/candidate_views.h"
+#include "mapnbv/planning/nbv_planner.h"
+#include "mapnbv/planning/team_strategy.h"
 #include "mapnbv/sim/simulator.h"
 #include "test_helpers.h"
 
@@ -84,6 +86,44 @@ TEST(Config, StandoffViewSpaceKeysAreChecked) {
   EXPECT_NE(errorOfCandidates("type: standoff\noverlap: 1.0\n").find("overlap"), std::string::npos);
   EXPECT_NE(errorOfCandidates("type: standoff\nstandoff_of_range: 1.5\n").find("standoff_of_range"), std::string::npos);
   EXPECT_NE(errorOfCandidates("type: stand_off\n").find("type"), std::string::npos);
+}
+
+TEST(Config, WorthAndFallbackKeysAreCheckedInThePlannerAndPerStrategy) {
+  // The same keys, read by the planner's YAML and by an experiment's strategy entry: both name
+  // the bad key, and a strategy entry changes only the keys it gives.
+  auto errors = [](const std::string& yaml) {
+    std::vector<std::string> out;
+    try {
+      ConfigReader r(YAML::Load(yaml), "planner.yaml");
+      NbvPlannerConfig::fromConfig(r);
+      out.push_back("");
+    } catch (const InputError& e) {
+      out.push_back(e.what());
+    }
+    try {
+      ConfigReader r(YAML::Load("type: map_nbv\n" + yaml), "benchmark.yaml:strategies[0]");
+      TeamStrategyConfig().readStrategyKeys(r);
+      out.push_back("");
+    } catch (const InputError& e) {
+      out.push_back(e.what());
+    }
+    return out;
+  };
+  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
+           {"fallback: sideways\n", "fallback"},
+           {"fallback_min_gain: 1.5\n", "fallback_min_gain"},
+           {"min_gain_ratio: -0.1\n", "min_gain_ratio"},
+           {"refute_unseen: maybe\n", "refute_unseen"}})
+    for (const std::string& e : errors(yaml)) EXPECT_NE(e.find(key), std::string::npos) << yaml << " -> " << e;
+  for (const std::string& e : errors("fallback: mirror\nmin_gain_ratio: 0.02\n")) EXPECT_EQ(e, "");
+  TeamStrategyConfig t;
+  t.planner.lambda = 0.7;
+  t.planner.fallback = "none";
+  ConfigReader r(YAML::Load("type: io_ip\nmin_gain_ratio: 0.02\n"), "strategy");
+  t.readStrategyKeys(r);
+  EXPECT_DOUBLE_EQ(t.planner.min_gain_ratio, 0.02);
+  EXPECT_EQ(t.planner.fallback, "none");
+  EXPECT_DOUBLE_EQ(t.planner.lambda, 0.7);
 }
 
 TEST(Config, MissingTargetAndBrokenYaml) {

@@ -24,14 +24,7 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   c.camera_pitch = pitch_deg * M_PI / 180.0;
   r.get("threads", &c.threads);
   r.get("discard_free_space_predictions", &c.discard_free_space_predictions);
-  r.get("fallback", &c.fallback);
-  r.get("fallback_min_gain", &c.fallback_min_gain);
-  r.checkRange("fallback_min_gain", c.fallback_min_gain, 0.0, 1.0);
-  r.get("fallback_after_claims", &c.fallback_after_claims);
-  r.get("min_gain_ratio", &c.min_gain_ratio);
-  r.get("refute_unseen", &c.refute_unseen);
-  r.checkRange("min_gain_ratio", c.min_gain_ratio, 0.0, 1.0);
-  r.checkOneOf("fallback", c.fallback, fallbackTypes());
+  c.readWorthAndFallbackKeys(r);
   ConfigReader cand = r.child("candidates");
   c.candidates = CandidateViewConfig::fromConfig(cand);
   cand.rejectUnknownKeys();
@@ -50,6 +43,17 @@ NbvPlannerConfig NbvPlannerConfig::fromConfig(ConfigReader& r) {
   r.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
   c.visibility.point_spacing = c.voxel_size;
   return c;
+}
+
+void NbvPlannerConfig::readWorthAndFallbackKeys(ConfigReader& r) {
+  r.get("min_gain_ratio", &min_gain_ratio);
+  r.checkRange("min_gain_ratio", min_gain_ratio, 0.0, 1.0);
+  r.get("refute_unseen", &refute_unseen);
+  r.get("fallback", &fallback);
+  r.checkOneOf("fallback", fallback, fallbackTypes());
+  r.get("fallback_min_gain", &fallback_min_gain);
+  r.checkRange("fallback_min_gain", fallback_min_gain, 0.0, 1.0);
+  r.get("fallback_after_claims", &fallback_after_claims);
 }
 
 const std::vector<std::string>& NbvPlannerConfig::fallbackTypes() {

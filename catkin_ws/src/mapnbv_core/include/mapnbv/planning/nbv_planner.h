@@ -103,6 +103,9 @@ struct NbvPlannerConfig {
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
   static const std::vector<std::string>& fallbackTypes();  // the values `fallback` takes
+  // The worth-a-flight and fallback keys (min_gain_ratio, refute_unseen, fallback*), checked;
+  // absent keys keep their values. Also read per strategy, for experiments that compare them.
+  void readWorthAndFallbackKeys(ConfigReader& reader);
 };
 
 struct CandidateEvaluation {

@@ -45,9 +45,10 @@ struct TeamStrategyConfig {
   std::uint64_t seed = 1;                // random strategy
 
   // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
-  // candidates sub-map replacing the planner's: candidate_views.h), min_gain_ratio,
-  // refute_unseen, fallback, fallback_min_gain and fallback_after_claims (replacing the planner's). The planner and predictor
-  // come from their own YAML files (read them first); the caller rejects unknown keys.
+  // candidates sub-map replacing the planner's: candidate_views.h) and the planner's worth and
+  // fallback keys (NbvPlannerConfig::readWorthAndFallbackKeys, replacing the planner's). The
+  // planner and predictor come from their own YAML files (read them first); the caller rejects
+  // unknown keys.
   void readStrategyKeys(ConfigReader& reader);
 };
 

@@ -17,14 +17,7 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
     v.rejectUnknownKeys();
   }
   // The planner's worth-a-flight and fallback keys, for experiments that compare them (nbv_planner.h).
-  r.get("min_gain_ratio", &planner.min_gain_ratio);
-  r.checkRange("min_gain_ratio", planner.min_gain_ratio, 0.0, 1.0);
-  r.get("refute_unseen", &planner.refute_unseen);
-  r.get("fallback", &planner.fallback);
-  r.checkOneOf("fallback", planner.fallback, NbvPlannerConfig::fallbackTypes());
-  r.get("fallback_min_gain", &planner.fallback_min_gain);
-  r.checkRange("fallback_min_gain", planner.fallback_min_gain, 0.0, 1.0);
-  r.get("fallback_after_claims", &planner.fallback_after_claims);
+  planner.readWorthAndFallbackKeys(r);
   const auto known = TeamStrategy::types();
   r.checkOneOf("type", type, known);
 }
