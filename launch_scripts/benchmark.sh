@@ -26,17 +26,18 @@ status=0
 # status 3: some missions failed (listed above); the report covers the others.
 [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || exit "$status"
 # Screenshots of a few missions: rerun with a trace (deterministic: same numbers) and render
-# offline (OSMesa) into figures/screens/, which the report embeds.
+# offline (OSMesa) into figures/screens/, which the report embeds. The reruns go to traces/, so
+# the benchmark's own run files (and their timings and commit) stay as measured.
 if [ "$#" -eq 0 ]; then
-  "$bin" --experiment config/benchmark.yaml --out "$out" --only airplane_000,fg_airplane_a320 \
+  "$bin" --experiment config/benchmark.yaml --out "$out/traces" --only airplane_000,fg_airplane_a320 \
     --strategies map_nbv,frontier --team-sizes 2,6 --trace --no-merge
-  for trace in "$out"/runs/*/*.trace; do
+  for trace in "$out"/traces/runs/*/*.trace; do
     [ -f "$trace/trace.yaml" ] || continue
     run="$(basename "$trace" .trace)"                       # map_nbv_n2_s1
     name="$(basename "$(dirname "$trace")")__${run%_n*}__$(echo "$run" | sed 's/.*_n\([0-9]*\)_s.*/\1/')_robots"
     "$REPO_ROOT/catkin_ws/devel/lib/mapnbv_viz/mapnbv_render_trace" "$trace" --out "$trace.shots" \
       --views iso,top --rounds 0,1,last > /dev/null
-    mkdir -p "$out/figures/screens/$name"   # the report embeds these two (the rest stay in runs/)
+    mkdir -p "$out/figures/screens/$name"   # the report embeds these two (the rest stay in traces/runs/)
     cp "$trace.shots/strip_iso.png" "$trace.shots/paths_top.png" "$out/figures/screens/$name/"
   done
 fi

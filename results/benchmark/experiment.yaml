@@ -180,4 +180,4 @@ objects_resolved:
     up_axis: y
     size: 20
     scale: 1
-commit: 1bc6586dc6ae
+commit: db059c76511e

@@ -265,6 +265,17 @@ class TestReport(unittest.TestCase):
         # map_nbv reaches 0.9 at round 3 (team distance 60 m): 90% of both ceilings (0.855,
         # 0.765), 95% only of the rocket's (0.8075, not 0.9025): median of (60, never) = never
         self.assertIn("| `map_nbv` | 2 | 60.0 | 0 of 2 | never | 1 of 2 |", text)
+        # Ceilings computed in another checkout (another root, same data folders) still join by
+        # the mesh's last two path components; a mesh of none of the objects does not.
+        moved = [dict(r, mesh="/elsewhere" + r["mesh"]) for r in rows]
+        write_csv(os.path.join(folder, "ceilings.csv"), list(mr.CEILING_COLUMNS), moved)
+        with open(mr.make_report(folder, figures=False).out_path) as f:
+            self.assertIn("| `map_nbv` | `paper` | 2 | 0.900 | 0.900 | 1.003 | 2 |", f.read())
+        write_csv(os.path.join(folder, "ceilings.csv"), list(mr.CEILING_COLUMNS),
+                  [dict(r, mesh="/elsewhere/x.obj") for r in rows])
+        with open(mr.make_report(folder, figures=False).out_path) as f:
+            self.assertNotIn("| `map_nbv` | `paper` | 2 |", f.read())
+        write_csv(os.path.join(folder, "ceilings.csv"), list(mr.CEILING_COLUMNS), rows)
         # A frontier sphere the tool does not compute has no ceiling, and says so.
         with open(os.path.join(folder, "experiment.yaml")) as f:
             text2 = f.read().replace("45, 70", "30")

@@ -88,12 +88,12 @@ class ClassicSections:
         self.w("The ceiling of a view space is the coverage that all its candidate views together "
                "reach with the ground truth as the prediction (`mapnbv_view_space_ceiling`, exact "
                "ray casting, the same coverage threshold): no strategy on that view space can do "
-               "better. Means over the objects with a ceiling (per-mission ratio, then mean).")
+               "better. Means over the missions with a ceiling (per-mission ratio, then mean).")
         self.w()
         p = self.figure("ceilings.png", "Coverage at stop against the view-space ceiling")
         self.plot(fig_ceilings, res, p, self.ceiling_rows)
         self.w(md_table(["strategy", "view space", "team size", "coverage", "ceiling",
-                         "coverage / ceiling", "objects"], rows, ["l", "l"] + ["r"] * 5))
+                         "coverage / ceiling", "missions"], rows, ["l", "l"] + ["r"] * 5))
         self.w()
         if unknown:
             self.w("No ceiling for %s: its view space is not one the ceiling tool computes."

@@ -319,16 +319,27 @@ def strategy_view_spaces(experiment, config_dir=None):
     return out
 
 
+def _path_tail(path, parts=2):
+    """The last `parts` components of a path ("procedural/airplane_000.obj")."""
+    return "/".join(os.path.normpath(str(path)).replace("\\", "/").split("/")[-parts:])
+
+
 def ceiling_table(res):
-    """{(object id, view space): ceiling} via experiment.yaml's objects_resolved (mesh -> id)."""
-    meshes = {}
+    """{(object id, view space): ceiling} via experiment.yaml's objects_resolved (mesh -> id).
+    A mesh matches by its path, or else by its last two components when those name one object
+    only: ceilings computed in another checkout (another root) still join."""
+    meshes, tails = {}, defaultdict(set)
     for o in (res.experiment or {}).get("objects_resolved") or []:
         if isinstance(o, dict) and "mesh" in o and "id" in o:
             meshes[o["mesh"]] = o["id"]
+            tails[_path_tail(o["mesh"])].add(o["id"])
     out = {}
     for r in res.ceilings or []:
-        if r["mesh"] in meshes:
-            out[(meshes[r["mesh"]], r["view_space"])] = r["ceiling"]
+        oid = meshes.get(r["mesh"])
+        if oid is None and len(tails.get(_path_tail(r["mesh"]), ())) == 1:
+            oid = next(iter(tails[_path_tail(r["mesh"])]))
+        if oid is not None:
+            out[(oid, r["view_space"])] = r["ceiling"]
     return out
 
 
