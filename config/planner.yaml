@@ -49,12 +49,13 @@ planner:
     safety_distance: 1.0      # m: views closer to a predicted point are dropped
     obstacle_clearance: 1.0   # m: views closer to an occupied OctoMap cell are dropped
   visibility:
-    type: hpr             # hpr (Katz et al. 2007) | zbuffer | surfels (rays against discs, README "Visibility")
+    type: hpr             # hpr (Katz et al. 2007) | zbuffer | surfels | voxel_surfels (rays against discs, README "Visibility")
     hpr_radius_exponent: 1.5
     zbuffer_scale: 0.25
     surfel_radius_scale: 0.9          # surfels: disc radius / distance to the 6th nearest neighbour
     surfel_neighbours: 6
     surfel_own_surface_distance: 0.0  # > 0: discs this close (x voxel) in the target's plane do not hide it
+    voxel_surfel_radius: 1.0          # voxel_surfels: disc radius / voxel (one disc, one ray per voxel)
   path_planner:
     robot_radius: 0.5
     unknown_margin: 0.5   # unknown cells within the predicted box + margin count as occupied

@@ -1,5 +1,5 @@
 // Visibility of point clouds from candidate views (planning/visibility.h): hidden point removal,
-// the z-buffer and surfels, against analytic answers.
+// the z-buffer, surfels and voxel surfels, against analytic answers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <random>
 
 #include "mapnbv/common/errors.h"
+#include "mapnbv/common/registry.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/planning/visibility.h"
 #include "test_helpers.h"
@@ -34,6 +35,15 @@ VisibilityConfig surfels(double spacing) {
   VisibilityConfig c;
   c.type = "surfels";
   c.point_spacing = spacing;
+  return c;
+}
+// The two disc methods on a cloud of about `spacing` between points: surfels at that spacing,
+// voxel surfels with voxels sqrt(3) x larger (three points a voxel, as the planner's predicted
+// clouds hold).
+const std::vector<std::string> kDiscMethods = {"surfels", "voxel_surfels"};
+VisibilityConfig discs(const std::string& type, double spacing) {
+  VisibilityConfig c = surfels(type == "surfels" ? spacing : std::sqrt(3.0) * spacing);
+  c.type = type;
   return c;
 }
 std::vector<int> allIndices(const PointCloud& pts) {
@@ -85,22 +95,24 @@ TEST(Visibility, HprAndZBufferAgreeOnAnOccludedSphere) {
 
 
 TEST(Visibility, SurfelsOnASphereSeeTheExpectedCap) {
-  // Unlike HPR's flip, the surfels answer is exact up to the discs' size: the points in front of
-  // the horizon cos(angle) > r / D, none behind it.
+  // Unlike HPR's flip, the disc methods' answer is exact up to the discs' size: the points in
+  // front of the horizon cos(angle) > r / D, none behind it.
   const PointCloud sphere = fibonacciSphere(6000, 1.0f);
   const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, 2.4, 0.05, 50);
-  const auto est = VisibilityEstimator::create(surfels(0.05));
-  for (double D : {1.5, 2.0, 4.0, 10.0}) {
-    const auto vis = est->visible(sphere, cam, cameraAt({D, 0, 0}, {0, 0, 0}));
-    const std::vector<int> in_view = pointsInView(sphere, cam, cameraAt({D, 0, 0}, {0, 0, 0}));
-    int truth = 0, found = 0, wrong = 0;
-    for (int i : in_view) truth += sphere[i].x() > 1.0 / D + 0.03;  // clearly in front of the horizon
-    for (int i : vis) {
-      found += sphere[i].x() > 1.0 / D + 0.03;
-      wrong += sphere[i].x() < 1.0 / D - 0.1;  // clearly behind it
+  for (const std::string& type : kDiscMethods) {
+    const auto est = VisibilityEstimator::create(discs(type, 0.05));
+    for (double D : {1.5, 2.0, 4.0, 10.0}) {
+      const auto vis = est->visible(sphere, cam, cameraAt({D, 0, 0}, {0, 0, 0}));
+      const std::vector<int> in_view = pointsInView(sphere, cam, cameraAt({D, 0, 0}, {0, 0, 0}));
+      int truth = 0, found = 0, wrong = 0;
+      for (int i : in_view) truth += sphere[i].x() > 1.0 / D + 0.03;  // clearly in front of the horizon
+      for (int i : vis) {
+        found += sphere[i].x() > 1.0 / D + 0.03;
+        wrong += sphere[i].x() < 1.0 / D - 0.1;  // clearly behind it
+      }
+      EXPECT_GE(found, 0.98 * truth) << type << " D = " << D;
+      EXPECT_LE(wrong, 0.01 * vis.size()) << type << " D = " << D;
     }
-    EXPECT_GE(found, 0.98 * truth) << "D = " << D;
-    EXPECT_LE(wrong, 0.01 * vis.size()) << "D = " << D;
   }
 }
 
@@ -113,8 +125,10 @@ TEST(Visibility, SurfelsSeeAFlatSurfaceAtAGrazingAngle) {
   const Transform T = cameraAt({-9, 0, 1}, {0, 0, 0});
   const std::vector<int> in_view = pointsInView(ground, cam, T);
   ASSERT_GT(in_view.size(), 5000u);
-  const auto vis = VisibilityEstimator::create(surfels(0.07))->visible(ground, cam, T);
-  EXPECT_GE(vis.size(), 0.97 * in_view.size());
+  for (const std::string& type : kDiscMethods) {
+    const auto vis = VisibilityEstimator::create(discs(type, 0.07))->visible(ground, cam, T);
+    EXPECT_GE(vis.size(), 0.97 * in_view.size()) << type;
+  }
 }
 
 TEST(Visibility, SurfelsCloseTheSurfaceBetweenRandomSamples) {
@@ -127,10 +141,14 @@ TEST(Visibility, SurfelsCloseTheSurfaceBetweenRandomSamples) {
   Transform T = Transform::Identity();  // optical axis (z) straight down from 4 m
   T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(0, 0, 4);
-  const auto vis = VisibilityEstimator::create(surfels(0.07))->visible(pts, cam, T);
-  const auto hidden_seen = std::count_if(vis.begin(), vis.end(), [&](int i) { return i >= wall; });
-  EXPECT_LE(hidden_seen, 5) << "of " << behind.size() << " points behind the wall";
-  EXPECT_GE(static_cast<int>(vis.size()) - hidden_seen, 0.97 * pointsInView(PointCloud(pts.begin(), pts.begin() + wall), cam, T).size());
+  for (const std::string& type : kDiscMethods) {
+    const auto vis = VisibilityEstimator::create(discs(type, 0.07))->visible(pts, cam, T);
+    const auto hidden_seen = std::count_if(vis.begin(), vis.end(), [&](int i) { return i >= wall; });
+    EXPECT_LE(hidden_seen, 5) << type << ": of " << behind.size() << " points behind the wall";
+    EXPECT_GE(static_cast<int>(vis.size()) - hidden_seen,
+              0.97 * pointsInView(PointCloud(pts.begin(), pts.begin() + wall), cam, T).size())
+        << type;
+  }
 }
 
 TEST(Visibility, TargetsAreTheVisiblePointsAmongThem) {
@@ -143,7 +161,7 @@ TEST(Visibility, TargetsAreTheVisiblePointsAmongThem) {
   const std::vector<Transform> poses = {cameraAt({0, 0, 0}, {1, 0, 0}), cameraAt({4.5, 4, 0}, {4.5, 0, 0})};
   std::vector<int> targets;
   for (int i = 1; i < static_cast<int>(pts.size()); i += 3) targets.push_back(i);
-  for (const std::string type : {"hpr", "zbuffer", "surfels"}) {
+  for (const std::string& type : Registry<VisibilityEstimator>::types()) {
     VisibilityConfig c = surfels(0.08);
     c.type = type;
     const auto est = VisibilityEstimator::create(c);
@@ -173,4 +191,13 @@ TEST(Visibility, SurfelKeysAreChecked) {
   const VisibilityConfig c = VisibilityConfig::fromConfig(o);
   EXPECT_EQ(c.type, "surfels");
   EXPECT_DOUBLE_EQ(c.surfel_radius_scale, 1.2);
+  for (const char* bad : {"{type: voxel_surfels, voxel_surfel_radius: 0.1}", "{type: voxel_surfels, voxel_surfel_radius: 9}"}) {
+    ConfigReader b(YAML::Load(bad), "visibility");
+    try {
+      VisibilityConfig::fromConfig(b);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("voxel_surfel_radius"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -1,21 +1,28 @@
 // Benchmark (prints figures, asserts nothing): one MAP-NBV planning step with k = 36 candidate
-// views and a 16k-point predicted cloud, visibility by hidden point removal, z-buffer and surfels
-// (time, precision and recall against exact ray casting of the mesh), and RRT-Connect time per
-// query through an OctoMap of the object.
+// views and a 16k-point predicted cloud, visibility by hidden point removal, z-buffer, surfels and
+// voxel surfels (time, precision and recall per point and per voxel against exact ray casting of
+// the mesh), and RRT-Connect time per query through an OctoMap of the object.
 //   mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]
 //                             [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9]
 //                             [--surfel-neighbours 6] [--surfel-own-surface 0,0.25]
-//                             [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels]
+//                             [--voxel-surfel-radius 1.0]
+//                             [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels]
+//                             [--explain]
+// --explain: where each method errs: its false positives by how far in front of the point the
+// mesh hides it, its misses by the angle between the view ray and the surface.
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
 #include <numeric>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "benchmark_scene.h"
@@ -23,6 +30,7 @@
 #include "mapnbv/common/registry.h"
 #include "mapnbv/common/transforms.h"
 #include "mapnbv/mapping/scene_occupancy.h"
+#include "mapnbv/mapping/voxel_cloud.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/sensing/depth_segmentation.h"
 #include "mapnbv/sim/mesh_io.h"
@@ -35,9 +43,10 @@ namespace {
 const char* kUsage =
     "usage: mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]\n"
     "  [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9] [--surfel-neighbours 6]\n"
-    "  [--surfel-own-surface 0,0.25]\n"
-    "  [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels]\n"
-    "One MAP-NBV planning step: visibility by HPR, z-buffer and surfels, RRT-Connect queries (prints figures).\n";
+    "  [--surfel-own-surface 0,0.25] [--voxel-surfel-radius 1.0]\n"
+    "  [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels] [--explain]\n"
+    "One MAP-NBV planning step: visibility by HPR, z-buffer, surfels and voxel surfels, RRT-Connect queries\n"
+    "(prints figures).\n";
 }  // namespace
 using Clock = std::chrono::steady_clock;
 
@@ -72,8 +81,10 @@ int main(int argc, char** argv) {
   double surfel_radius_scale = defaults.surfel_radius_scale;
   int surfel_neighbours = defaults.surfel_neighbours;
   double own_distance = defaults.surfel_own_surface_distance, own_height = defaults.surfel_own_surface_height;
-  std::vector<std::string> names = {"hpr", "zbuffer", "surfels"};
+  double voxel_surfel_radius = defaults.voxel_surfel_radius;
+  std::vector<std::string> names = {"hpr", "zbuffer", "surfels", "voxel_surfels"};
   double truth_tolerance = 0.05;  // m: a point is visible when the mesh's first hit is this close to it
+  bool explain = false;
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {
     if (p.flag() == "--mesh") mesh_path = p.value();
@@ -95,6 +106,8 @@ int main(int argc, char** argv) {
       if (v.size() != 2 || *end0 != '\0' || *end1 != '\0' || own_distance < 0 || own_height < 0)
         p.fail("--surfel-own-surface: expected DISTANCE,HEIGHT (two numbers >= 0, x point spacing)");
     }
+    else if (p.flag() == "--voxel-surfel-radius") voxel_surfel_radius = p.doubleIn(0.3, 3.0);
+    else if (p.flag() == "--explain") explain = true;
     else if (p.flag() == "--truth-tolerance") truth_tolerance = p.doubleIn(0.0, 10.0);
     else if (p.flag() == "--methods") {
       names = splitList(p.value());
@@ -115,6 +128,7 @@ int main(int argc, char** argv) {
   cfg.visibility.surfel_neighbours = surfel_neighbours;
   cfg.visibility.surfel_own_surface_distance = own_distance;
   cfg.visibility.surfel_own_surface_height = own_height;
+  cfg.visibility.voxel_surfel_radius = voxel_surfel_radius;
   const CameraModel cam = CameraModel::fromConfig(cfg.camera);
   BenchmarkScene scene;
   makeBenchmarkScene(mesh_path, points, cfg, threads, &scene);
@@ -150,8 +164,22 @@ int main(int argc, char** argv) {
     }
     vis_ms[m] = median(t);
   }
-  // Reference: exact visibility of each predicted (surface) point by ray casting the mesh.
+  // Reference: exact visibility of each predicted (surface) point by ray casting the mesh. Per
+  // point, and per voxel (what the information gain counts: a voxel is seen when any of its
+  // points is).
   std::vector<double> precision(num_methods, 0.0), recall(num_methods, 0.0), dice(num_methods, 0.0);
+  std::vector<double> voxel_precision(num_methods, 0.0), voxel_recall(num_methods, 0.0);
+  const VoxelCloud grid(cfg.voxel_size);
+  std::vector<VoxelKey> key_of(predicted.size());
+  for (std::size_t i = 0; i < predicted.size(); ++i) key_of[i] = grid.keyOf(predicted[i]);
+  auto voxels = [&](const std::vector<int>& pts) {
+    std::unordered_set<VoxelKey, VoxelKeyHash> out;
+    for (int i : pts) out.insert(key_of[i]);
+    return out;
+  };
+  std::vector<std::array<long, 5>> false_by_gap(num_methods, std::array<long, 5>{}),
+      missed_by_angle(num_methods, std::array<long, 5>{});
+  auto ratio = [](std::size_t num, std::size_t den) { return den == 0 ? 1.0 : static_cast<double>(num) / den; };
   for (size_t k = 0; k < views.size(); ++k) {
     const Transform& T = poses[k];
     const std::vector<int> in_view = pointsInView(predicted, cam, T);
@@ -162,7 +190,35 @@ int main(int argc, char** argv) {
     std::vector<int> truth;
     for (size_t j = 0; j < in_view.size(); ++j)
       if (hits[j].distance >= 1.f - truth_tolerance / dirs[j].norm()) truth.push_back(in_view[j]);  // first hit is the point
+    const auto truth_voxels = voxels(truth);
+    if (explain) {
+      std::vector<float> gap(predicted.size(), -1.f), angle(predicted.size(), -1.f);
+      for (size_t j = 0; j < in_view.size(); ++j) {
+        const float len = dirs[j].norm();
+        gap[in_view[j]] = std::isfinite(hits[j].distance) ? len * (1.f - hits[j].distance) : -1.f;
+        if (hits[j].normal.squaredNorm() > 0.f)
+          angle[in_view[j]] = static_cast<float>(
+              90.0 - std::acos(std::min(1.f, std::fabs(hits[j].normal.normalized().dot(dirs[j] / len)))) * 180.0 / M_PI);
+      }
+      for (int m = 0; m < num_methods; ++m) {
+        for (int i : visible[m][k])
+          if (!std::binary_search(truth.begin(), truth.end(), i)) {
+            const float g = gap[i];
+            ++false_by_gap[m][g < 0.f ? 4 : g < 0.2f ? 0 : g < 0.5f ? 1 : g < 2.f ? 2 : 3];
+          }
+        for (int i : truth)
+          if (!std::binary_search(visible[m][k].begin(), visible[m][k].end(), i)) {
+            const float a = angle[i];
+            ++missed_by_angle[m][a < 0.f ? 4 : a < 10.f ? 0 : a < 20.f ? 1 : a < 45.f ? 2 : 3];
+          }
+      }
+    }
     for (int m = 0; m < num_methods; ++m) {
+      const auto seen_voxels = voxels(visible[m][k]);
+      std::size_t both_voxels = 0;
+      for (const auto& key : seen_voxels) both_voxels += truth_voxels.count(key);
+      voxel_precision[m] += ratio(both_voxels, seen_voxels.size());
+      voxel_recall[m] += ratio(both_voxels, truth_voxels.size());
       std::vector<int> inter, agree;
       std::set_intersection(visible[m][k].begin(), visible[m][k].end(), truth.begin(), truth.end(), std::back_inserter(inter));
       precision[m] += visible[m][k].empty() ? 1.0 : static_cast<double>(inter.size()) / visible[m][k].size();
@@ -177,8 +233,21 @@ int main(int argc, char** argv) {
               "casting of the mesh, first hit within %.2f m of the point, mean over candidates; Dice: agreement with %s):\n",
               views.size(), predicted.size(), runs, truth_tolerance, names[0].c_str());
   for (int m = 0; m < num_methods; ++m)
-    std::printf("  %-8s %7.1f ms  precision %.3f  recall %.3f  Dice %.3f\n", names[m].c_str(), vis_ms[m],
-                precision[m] / views.size(), recall[m] / views.size(), dice[m] / views.size());
+    std::printf("  %-13s %7.1f ms  precision %.3f  recall %.3f  Dice %.3f | per voxel: precision %.3f  recall %.3f\n",
+                names[m].c_str(), vis_ms[m], precision[m] / views.size(), recall[m] / views.size(),
+                dice[m] / views.size(), voxel_precision[m] / views.size(), voxel_recall[m] / views.size());
+
+  if (explain) {
+    std::printf("where they err (all candidates): false positives by how far in front of the point the mesh hides\n"
+                "it (< 0.2 m, 0.2-0.5, 0.5-2, > 2, nothing hit), misses by the view ray's angle to the surface (< 10 deg,\n"
+                "10-20, 20-45, > 45, unknown):\n");
+    for (int m = 0; m < num_methods; ++m) {
+      const auto& f = false_by_gap[m];
+      const auto& a = missed_by_angle[m];
+      std::printf("  %-13s false %ld / %ld / %ld / %ld / %ld   missed %ld / %ld / %ld / %ld / %ld\n", names[m].c_str(),
+                  f[0], f[1], f[2], f[3], f[4], a[0], a[1], a[2], a[3], a[4]);
+    }
+  }
 
   // Full planning step per robot (gains + selection) with Euclidean and path distances.
   for (const std::string& vis : names)

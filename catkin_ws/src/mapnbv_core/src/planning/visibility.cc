@@ -28,6 +28,7 @@ VisibilityConfig VisibilityConfig::fromConfig(ConfigReader& r) {
   r.get("surfel_neighbours", &c.surfel_neighbours);
   r.get("surfel_own_surface_distance", &c.surfel_own_surface_distance);
   r.get("surfel_own_surface_height", &c.surfel_own_surface_height);
+  r.get("voxel_surfel_radius", &c.voxel_surfel_radius);
   r.checkOneOf("type", c.type, Registry<VisibilityEstimator>::types());
   r.checkRange("hpr_radius_exponent", c.hpr_radius_exponent, 0.5, 8.0);
   r.checkRange("zbuffer_scale", c.zbuffer_scale, 0.01, 4.0);
@@ -36,6 +37,7 @@ VisibilityConfig VisibilityConfig::fromConfig(ConfigReader& r) {
   r.checkRange("surfel_neighbours", c.surfel_neighbours, 3, 32);
   r.checkRange("surfel_own_surface_distance", c.surfel_own_surface_distance, 0.0, 10.0);
   r.checkRange("surfel_own_surface_height", c.surfel_own_surface_height, 0.0, 2.0);
+  r.checkRange("voxel_surfel_radius", c.voxel_surfel_radius, 0.3, 3.0);
   return c;
 }
 

@@ -11,6 +11,10 @@
 //    it meets no other disc first (Embree), short of its own radius. The discs close the surface
 //    between samples, so rays do not slip through it, and lie along it, so the point's own
 //    neighbours block grazing views far less than the z-buffer's camera-facing splats do.
+//  - "voxel_surfels": the same with one disc per occupied voxel (through its points' centroid,
+//    in the plane of its neighbourhood) and one ray per voxel that holds targets, answering for
+//    all its points: about 3x fewer discs and rays, at the voxel's resolution, which is what the
+//    information gain counts.
 // All first restrict to the camera's field of view and range.
 #include <memory>
 #include <string>
@@ -23,7 +27,7 @@
 namespace mapnbv {
 
 struct VisibilityConfig {
-  std::string type = "hpr";       // hpr | zbuffer | surfels
+  std::string type = "hpr";       // hpr | zbuffer | surfels | voxel_surfels
   // Flip radius R = max|p| * 10^exponent (Katz et al.'s gamma). Measured on a sampled sphere:
   // exact visible fractions for exponents 1-1.5 at 1.2-10 radii; from 2 up the convex hull
   // degrades numerically at close range (at 1.2 radii, 2.0 marks 55% visible instead of 8%).
@@ -42,6 +46,9 @@ struct VisibilityConfig {
   // airplane: precision 0.96 -> 0.92, recall 0.69 -> 0.78).
   double surfel_own_surface_distance = 0.0;
   double surfel_own_surface_height = 0.25;
+  // voxel_surfels: each voxel's disc radius, x point_spacing (the voxel); the own-surface keys
+  // above apply too.
+  double voxel_surfel_radius = 1.0;
 
   static VisibilityConfig fromConfig(ConfigReader& reader);
 };
