@@ -124,6 +124,20 @@ TEST(Config, WorthAndFallbackKeysAreCheckedInThePlannerAndPerStrategy) {
   EXPECT_DOUBLE_EQ(t.planner.min_gain_ratio, 0.02);
   EXPECT_EQ(t.planner.fallback, "none");
   EXPECT_DOUBLE_EQ(t.planner.lambda, 0.7);
+  // A strategy's own visibility method, at the planner's voxel size; a bad one named.
+  t.planner.voxel_size = 0.3;
+  ConfigReader v(YAML::Load("type: map_nbv\nvisibility: {type: voxel_surfels, voxel_surfel_radius: 1.2}\n"), "strategy");
+  t.readStrategyKeys(v);
+  EXPECT_EQ(t.planner.visibility.type, "voxel_surfels");
+  EXPECT_DOUBLE_EQ(t.planner.visibility.voxel_surfel_radius, 1.2);
+  EXPECT_DOUBLE_EQ(t.planner.visibility.point_spacing, 0.3);
+  ConfigReader bad(YAML::Load("type: map_nbv\nvisibility: {type: raytrace}\n"), "strategy");
+  try {
+    TeamStrategyConfig().readStrategyKeys(bad);
+    ADD_FAILURE() << "visibility type raytrace was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("visibility"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Config, MissingTargetAndBrokenYaml) {

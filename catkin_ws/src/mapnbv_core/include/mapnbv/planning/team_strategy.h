@@ -45,7 +45,8 @@ struct TeamStrategyConfig {
   std::uint64_t seed = 1;                // random strategy
 
   // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
-  // candidates sub-map replacing the planner's: candidate_views.h) and the planner's worth and
+  // candidates sub-map replacing the planner's: candidate_views.h), visibility (a sub-map
+  // replacing the planner's: visibility.h) and the planner's worth and
   // fallback keys (NbvPlannerConfig::readWorthAndFallbackKeys, replacing the planner's). The
   // planner and predictor come from their own YAML files (read them first); the caller rejects
   // unknown keys.

@@ -16,6 +16,12 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
     planner.candidates = CandidateViewConfig::fromConfig(v);
     v.rejectUnknownKeys();
   }
+  if (r.has("visibility")) {  // replaces the planner's visibility method for this strategy
+    ConfigReader v = r.child("visibility");
+    planner.visibility = VisibilityConfig::fromConfig(v);
+    planner.visibility.point_spacing = planner.voxel_size;  // as the planner's own (NbvPlannerConfig)
+    v.rejectUnknownKeys();
+  }
   // The planner's worth-a-flight and fallback keys, for experiments that compare them (nbv_planner.h).
   planner.readWorthAndFallbackKeys(r);
   const auto known = TeamStrategy::types();
