@@ -3,7 +3,7 @@
 //    distance; a target is visible when the segment from the camera to it, short of its own
 //    disc, meets no disc.
 //  - "voxel_surfels": each occupied voxel is one disc through its points' centroid, in the plane
-//    of the points of it and its 26 neighbours; one ray per voxel that holds targets answers for
+//    of the points of it and its neighbours; one ray per voxel that holds targets answers for
 //    all of them (the information gain counts voxels). About 3x fewer discs and rays.
 #include <embree3/rtcore.h>
 #include <omp.h>
@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -83,8 +84,10 @@ Discs pointSurfels(const PointCloud& points, const VisibilityConfig& c, int thre
 }
 
 // Voxel surfels: one disc per occupied voxel (cells of point_spacing, the planner's voxels)
-// through the centroid of its points, in the plane of the points of its 3x3x3 neighbourhood,
-// radius voxel_surfel_radius x point_spacing; fewer than 4 points there: a stray, facing the ray.
+// through the centroid of its points, in the plane of the points of it and its 18 face and edge
+// neighbours (the 8 corner cells, farthest away, tilt the plane at edges and thin parts: 1-1.5
+// points of precision on the development objects), radius voxel_surfel_radius x point_spacing;
+// fewer than 4 points there: a stray, facing the ray.
 // disc_of[i] is point i's disc.
 Discs voxelSurfels(const PointCloud& points, const VisibilityConfig& c, std::vector<int>* disc_of) {
   const VoxelCloud cells(c.point_spacing);
@@ -124,6 +127,7 @@ Discs voxelSurfels(const PointCloud& points, const VisibilityConfig& c, std::vec
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
+          if (std::abs(dx) + std::abs(dy) + std::abs(dz) == 3) continue;  // not the corners
           const auto it = index.find(VoxelKey(keys[d].x() + dx, keys[d].y() + dy, keys[d].z() + dz));
           if (it == index.end()) continue;
           m += count[it->second];
