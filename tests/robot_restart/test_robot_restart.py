@@ -30,6 +30,15 @@ def saved_round(state_dir, robot):
     return (int(m.group(1)) if m else None), "stopped: true" in text
 
 
+def recorded_rounds(out_dir, robot):
+    """The rounds of `robot` the mission monitor has written to metrics.csv so far."""
+    try:
+        with open(os.path.join(out_dir, "results", "metrics.csv")) as f:
+            return [int(r["round"]) for r in csv.DictReader(f) if r.get("robot_id") == str(robot)]
+    except (OSError, ValueError, KeyError):
+        return []
+
+
 class RobotRestart(unittest.TestCase):
     def test_killed_robot_resumes_from_its_saved_state(self):
         net = TestNetwork(2)
@@ -45,13 +54,15 @@ class RobotRestart(unittest.TestCase):
 
             start_robot(0)
             start_robot(1)
-            # Kill robot 1 once it has planned a round (and before it stops).
+            # Kill robot 1 once it has planned a round (and before it stops), and once the
+            # monitor has that round's row: a status published just before the kill may never
+            # leave the process, and the check below counts the rows.
             deadline = time.time() + 120
             killed_at = None
             while time.time() < deadline:
                 r, stopped = saved_round(state, 1)
                 self.assertFalse(stopped, "robot 1 stopped before it could be killed")
-                if r is not None and r >= 1:
+                if r is not None and r >= 1 and 0 in recorded_rounds(out, 1):
                     self.assertTrue(net.kill(1), "no process on robot 1's host")
                     procs["robot_1"].wait(10)
                     killed_at = r
@@ -95,7 +106,8 @@ class RobotRestart(unittest.TestCase):
             with open(os.path.join(out, "results", "metrics.csv")) as f:
                 rows = list(csv.DictReader(f))
             r1 = [r for r in rows if int(r["robot_id"]) == 1]
-            self.assertEqual(sum(1 for r in r1 if int(r["round"]) == 0), 1, "robot 1 started over at round 0: %s" % r1)
+            self.assertEqual(sum(1 for r in r1 if int(r["round"]) == 0), 1,
+                             "robot 1's round 0 is not recorded exactly once (twice: it started over): %s\n%s" % (r1, logs))
             self.assertEqual(r1[-1]["status"], "stopped")
             self.assertTrue(any(r["status"] == "stopped" for r in rows if int(r["robot_id"]) == 0))
         finally:
