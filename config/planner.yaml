@@ -10,7 +10,7 @@ neighbour_observation_timeout: 5.0  # wall s to wait for the subgraph's newest c
 prediction_timeout: 10.0  # wall s to wait for the prediction of the fused cloud
 beacon_period: 0.5        # wall s between presence beacons
 resend_claims: true       # the latest claim again with every beacon (lossy links)
-recapture_timeout: 10.0   # wall s: a capture taken but not fused is taken again
+recapture_timeout: 10.0   # wall s: a capture taken but not fused, or not taken while the robot stands still, is taken again
 voxel_size_ratio: 0.01    # gain voxels = ratio * object size (as fusion)
 planner:
   lambda: 0.9             # gain threshold: candidates with >= lambda * max gain (authors' code)

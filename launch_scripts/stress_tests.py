@@ -110,6 +110,12 @@ def main():
         ap.error("unknown scenarios %s (known: %s)" % (", ".join(unknown), ", ".join(known)))
     names = a.scenario or list(known)
     os.makedirs(a.logs, exist_ok=True)
+    # Killed (SIGTERM, SIGHUP), the run still stops its load: the finally below runs.
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, lambda signum, frame: sys.exit(128 + signum))
+    if not a.load and os.getloadavg()[0] > 0.5 * (os.cpu_count() or 2):
+        print("warning: a quiet run, but the load average is %.1f on %d cores: something else is running"
+              % (os.getloadavg()[0], os.cpu_count() or 2), flush=True)
     load = start_load(os.cpu_count() or 2, a.load_command) if a.load else []
     if a.load:
         print("load: %s" % (a.load_command or "%d busy loops" % (os.cpu_count() or 2)), flush=True)

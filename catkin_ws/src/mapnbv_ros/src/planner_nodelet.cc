@@ -266,12 +266,17 @@ class PlannerNodelet : public nodelet::Nodelet {
       auto last_request = std::chrono::steady_clock::now();
       if (!waitFor(l, observation_timeout_, [&] {
             if (state_.captures >= expected && !state_.moving && fusion_.own_observations >= expected && fused_) return true;
-            // Taken but not fused (the capture went to nodes that were down): take it again.
+            // Taken but not fused (the capture went to nodes that were down), or never taken
+            // and the robot is not moving (its goal was lost: sent just before this planner
+            // died, or dropped on the way): take it again where the robot is.
             const auto now = std::chrono::steady_clock::now();
-            if (have_state_ && state_.captures >= expected && !state_.moving && fusion_.own_observations < expected &&
+            const bool not_fused = state_.captures >= expected && fusion_.own_observations < expected;
+            const bool not_taken = state_.captures < expected;
+            if (have_state_ && !state_.moving && (not_fused || not_taken) &&
                 std::chrono::duration<double>(now - last_request).count() > recapture_timeout_) {
-              NODELET_WARN("planner %d: capture %u was taken but is not fused after %.0f s; capturing again", robot_id_,
-                           expected, recapture_timeout_);
+              NODELET_WARN("planner %d: capture %u was %s after %.0f s; capturing again where the robot is", robot_id_,
+                           expected, not_fused ? "taken but is not fused" : "not taken and the robot is not moving",
+                           recapture_timeout_);
               last_request = now;
               ++timeouts_.recapture;
               capture_pub_.publish(std_msgs::Empty());
