@@ -55,18 +55,6 @@ static bool isRegistered(const std::string& type) {
   return std::find(known.begin(), known.end(), type) != known.end();
 }
 
-// "a,b,c" -> {a, b, c} (empty items dropped).
-static std::vector<std::string> splitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t end = std::min(list.find(',', start), list.size());
-    if (end > start) out.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
 static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 static double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -96,7 +84,7 @@ int main(int argc, char** argv) {
     else if (p.flag() == "--surfel-radius-scale") surfel_radius_scale = p.doubleIn(0.1, 4.0);
     else if (p.flag() == "--surfel-neighbours") surfel_neighbours = p.intIn(3, 32);
     else if (p.flag() == "--surfel-own-surface") {  // distance,height (x point spacing)
-      const auto v = splitList(p.value());
+      const auto v = cli::splitList(p.value());
       char* end0 = nullptr;
       char* end1 = nullptr;
       if (v.size() == 2) {
@@ -110,7 +98,7 @@ int main(int argc, char** argv) {
     else if (p.flag() == "--explain") explain = true;
     else if (p.flag() == "--truth-tolerance") truth_tolerance = p.doubleIn(0.0, 10.0);
     else if (p.flag() == "--methods") {
-      names = splitList(p.value());
+      names = cli::splitList(p.value());
       for (const auto& n : names)
         if (!isRegistered(n)) p.fail("--methods: unknown visibility type " + n);
       if (names.empty()) p.fail("--methods: expected a comma-separated list of visibility types");

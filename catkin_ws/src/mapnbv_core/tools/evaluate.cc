@@ -75,15 +75,6 @@ const char* kUsage =
   std::exit(2);
 }
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 int parseInt(const std::string& what, const std::string& s) {
   char* end = nullptr;
   const long v = std::strtol(s.c_str(), &end, 10);
@@ -261,7 +252,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!only_cli.empty()) {
-      const auto ids = splitList(only_cli);
+      const auto ids = cli::splitList(only_cli);
       std::vector<ObjectSpec> kept;
       for (const auto& o : objects)
         if (std::find(ids.begin(), ids.end(), o.id) != ids.end()) kept.push_back(o);
@@ -276,7 +267,7 @@ int main(int argc, char** argv) {
     const YAML::Node root = YAML::LoadFile(experiment);
     r.children("strategies");
     const std::set<std::string> wanted = [&] {
-      const auto v = splitList(strategies_cli);
+      const auto v = cli::splitList(strategies_cli);
       return std::set<std::string>(v.begin(), v.end());
     }();
     if (root["strategies"] && root["strategies"].IsSequence()) {
@@ -324,11 +315,11 @@ int main(int argc, char** argv) {
     for (double s : sv) seeds.push_back(static_cast<int>(s));
     if (!teams_cli.empty()) {
       team_sizes.clear();
-      for (const auto& t : splitList(teams_cli)) team_sizes.push_back(parseInt("--team-sizes", t));
+      for (const auto& t : cli::splitList(teams_cli)) team_sizes.push_back(parseInt("--team-sizes", t));
     }
     if (!seeds_cli.empty()) {
       seeds.clear();
-      for (const auto& s : splitList(seeds_cli)) seeds.push_back(parseInt("--seeds", s));
+      for (const auto& s : cli::splitList(seeds_cli)) seeds.push_back(parseInt("--seeds", s));
     }
     if (team_sizes.empty()) team_sizes = {2};
     if (seeds.empty()) seeds = {1};

@@ -114,15 +114,6 @@ struct Options {
   std::uint64_t seed = 1, split_seed = 1;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 Options parseArgs(int argc, char** argv) {
   Options o;
   o.model = MAPNBV_DEFAULT_MODEL;
@@ -135,7 +126,7 @@ Options parseArgs(int argc, char** argv) {
     else if (a == "--per-class") o.per_class = p.intIn(0, 1000000);
     else if (a == "--methods") {
       o.methods.clear();
-      for (const auto& m : splitList(p.value())) o.methods.push_back(parseMethod(m, p));
+      for (const auto& m : cli::splitList(p.value())) o.methods.push_back(parseMethod(m, p));
     }
     else if (a == "--model") o.model = p.value();
     else if (a == "--samples") o.samples = p.intIn(1, 1000);

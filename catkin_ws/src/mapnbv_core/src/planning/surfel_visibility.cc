@@ -303,10 +303,13 @@ class DiscVisibility : public VisibilityEstimator {
     if (points.empty() || targets.empty()) return out;
     std::vector<int> disc_of;  // empty: disc i is point i
     const DiscScene scene(device_, makeDiscs(points, threads, &disc_of), c_);
-    std::vector<int> target_discs;
-    for (int i : targets) target_discs.push_back(disc_of.empty() ? i : disc_of[i]);
-    std::sort(target_discs.begin(), target_discs.end());
-    target_discs.erase(std::unique(target_discs.begin(), target_discs.end()), target_discs.end());
+    std::vector<int> voxel_discs;  // the discs of the targets' voxels (point discs: the targets)
+    if (!disc_of.empty()) {
+      for (int i : targets) voxel_discs.push_back(disc_of[i]);
+      std::sort(voxel_discs.begin(), voxel_discs.end());
+      voxel_discs.erase(std::unique(voxel_discs.begin(), voxel_discs.end()), voxel_discs.end());
+    }
+    const std::vector<int>& target_discs = disc_of.empty() ? targets : voxel_discs;
     const int n = static_cast<int>(poses.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
     for (int v = 0; v < n; ++v) {

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace mapnbv {
 namespace cli {
@@ -88,6 +89,19 @@ class Parser {
   std::string program_, flag_;
   int i_ = 0;
 };
+
+// "a,b,c" -> {a, b, c}: a list option's items (empty items dropped).
+inline std::vector<std::string> splitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    std::size_t end = list.find(',', start);
+    if (end == std::string::npos) end = list.size();
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
 
 }  // namespace cli
 }  // namespace mapnbv
