@@ -21,7 +21,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(real_camera_interface/real_camera_mask.test)
   # Command-line scenarios (their own master, no roslaunch): Python unittest via rosunit.
   foreach(scenario bad_inputs same_seed_twice ros_batch_agreement batch_evaluator rviz_config separate_hosts robot_restart
-      robot_lost command_line adversary tf_stalled_listener slurm_array)
+      robot_lost command_line adversary tf_stalled_listener slurm_array mission_monitor)
     catkin_run_tests_target(pyunit ${scenario} pyunit-${scenario}.xml
       COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}/test_${scenario}.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${scenario}.xml"
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${scenario})

@@ -6,7 +6,8 @@
 // before it stopped is lost: a row "lost", a line in the report, and the mission ends once the
 // live robots have stopped (a lost robot that beacons again is live again). The planners'
 // wall-clock timeouts (planner_status) go into metrics.csv and the report: a loaded machine
-// cannot change a mission unnoticed.
+// cannot change a mission unnoticed. Statuses that come before the ground truth are scored when it
+// arrives (tests/mission_monitor).
 #include <mapnbv_msgs/Beacon.h>
 #include <mapnbv_msgs/PlannerStatus.h>
 #include <mapnbv_msgs/RobotState.h>
@@ -87,10 +88,13 @@ class MissionMonitor {
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
+      if (ground_truth_.empty()) ROS_WARN("mission monitor: /simulator/ground_truth is an empty cloud; rounds wait for one with points");
+      scorePending();
     }));
     subs_.push_back(nh_.subscribe<mapnbv_msgs::TargetInfo>("/simulator/target_info", 1, [this](const mapnbv_msgs::TargetInfo::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
       target_ = *m;
+      scorePending();
     }));
     subs_.push_back(nh_.subscribe<std_msgs::String>("/relay/stats", 1, [this](const std_msgs::String::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
@@ -142,7 +146,10 @@ class MissionMonitor {
         }
         if ((ros::WallTime::now() - start_).toSec() > mission_timeout_) {
           ROS_ERROR("mission monitor: mission did not finish within %.0f s; writing what was gathered", mission_timeout_);
-          writeFinal("timed out");
+          writeFinal(pending_.empty() ? "timed out"
+                                      : "timed out with " + std::to_string(pending_.size()) +
+                                            " planner statuses unscored: no ground truth with points on "
+                                            "/simulator/ground_truth, or no target size on /simulator/target_info");
           return 3;
         }
       }
@@ -180,9 +187,32 @@ class MissionMonitor {
     return total;
   }
 
+  bool canScore() const { return !ground_truth_.empty() && target_.size > 0; }
+
+  // A status that comes before the ground truth and target size (a slow simulator start, a
+  // restarted monitor) is kept and scored, in order, when they arrive: a robot's rounds, and its
+  // stop, are never lost.
   void onStatus(int i, const mapnbv_msgs::PlannerStatus& s) {
     std::lock_guard<std::mutex> l(mutex_);
-    if (ground_truth_.empty() || target_.size <= 0) return;
+    if (!canScore()) {
+      if (pending_.empty())
+        ROS_WARN("mission monitor: robot %d's planner status (round %u, %s) came before /simulator/ground_truth and "
+                 "/simulator/target_info; it is scored when they arrive", i, s.round, s.status.c_str());
+      pending_.emplace_back(i, s);
+      return;
+    }
+    score(i, s);
+  }
+
+  void scorePending() {
+    if (!canScore() || pending_.empty()) return;
+    ROS_INFO("mission monitor: ground truth arrived; scoring %zu planner statuses that came before it", pending_.size());
+    const auto pending = std::move(pending_);
+    pending_.clear();
+    for (const auto& p : pending) score(p.first, p.second);
+  }
+
+  void score(int i, const mapnbv_msgs::PlannerStatus& s) {
     robots_[i].last_status = s.status;
     robots_[i].last = s;
     if (s.status != "stopped") robots_[i].last_round = static_cast<int>(s.round);
@@ -325,6 +355,7 @@ class MissionMonitor {
   std::ofstream csv_;
   mapnbv::ReconstructionMetrics last_;
   std::vector<Row> rows_;
+  std::vector<std::pair<int, mapnbv_msgs::PlannerStatus>> pending_;  // statuses before the ground truth
   ros::WallTime start_;
 };
 
