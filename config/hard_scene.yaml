@@ -40,6 +40,7 @@ robots:
   start_standoff: 12.0        # m outside the object's box: within the cameras' 25 m
   start_height_factor: 0.5
   start_spacing: 3.0
+  start_clearance: 2.0        # no robot starts within 2 m of a wall or tree (the team turns to a clear azimuth)
 motion:
   mode: fly
   speed: 5.0

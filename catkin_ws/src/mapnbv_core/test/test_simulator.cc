@@ -192,6 +192,65 @@ TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
   }
 }
 
+// A random start inside an obstacle (a tree on the start ring) would trap or blind the team: it
+// turns to the nearest azimuth (5 degree steps) where every robot is start_clearance from every
+// obstacle; with no azimuth clear, an InputError naming robots.
+TEST(Simulator, RandomStartKeepsClearOfObstacles) {
+  const std::string dir = test::tempDir("sim_start_clear");
+  writeObj(dir + "/box.obj", test::box({-1, -1, 0}, {1, 1, 2}));
+  SimulatorConfig cfg;
+  cfg.scene.target.mesh = dir + "/box.obj";
+  cfg.scene.target.placement.anchor = "origin";
+  cfg.scene.ground_truth.samples = 500;
+  cfg.camera.width = 32;
+  cfg.camera.height = 24;
+  cfg.num_robots = 3;
+  cfg.start_spacing = 1.0;
+  cfg.seed = 7;
+  const Simulator free_sim(cfg);
+  const Eigen::Vector3d drawn = free_sim.robot(1).pose.translation();  // the middle robot
+  // A 2 m tree (box) centred on the middle robot's drawn start.
+  writeObj(dir + "/tree.obj", test::box((drawn - Eigen::Vector3d(1, 1, 1)).cast<float>(),
+                                        (drawn + Eigen::Vector3d(1, 1, 1)).cast<float>()));
+  SceneObjectConfig tree;
+  tree.mesh = dir + "/tree.obj";
+  tree.placement.anchor = "origin";
+  cfg.scene.obstacles.push_back(tree);
+  cfg.start_clearance = 0.0;  // no check: the robot starts in the tree
+  {
+    const Simulator sim(cfg);
+    EXPECT_TRUE(sim.scene().insideGeometry(sim.robot(1).pose.translation()));
+  }
+  cfg.start_clearance = 1.0;
+  const Simulator sim(cfg);
+  const Eigen::AlignedBox3d box((drawn - Eigen::Vector3d(1, 1, 1)), (drawn + Eigen::Vector3d(1, 1, 1)));
+  const double azimuth0 = std::atan2(drawn.y(), drawn.x());
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d p = sim.robot(i).pose.translation();
+    EXPECT_FALSE(sim.scene().insideGeometry(p)) << i;
+    EXPECT_GE(box.exteriorDistance(p), 1.0 - 1e-6) << i;
+    // Same ring, same height; the azimuth moved, but no farther than it had to (< 90 degrees).
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), std::hypot(free_sim.robot(i).pose.translation().x(),
+                                                     free_sim.robot(i).pose.translation().y()), 1e-6);
+    EXPECT_NEAR(p.z(), drawn.z(), 1e-9);
+  }
+  const Eigen::Vector3d mid = sim.robot(1).pose.translation();
+  const double turn = std::abs(std::remainder(std::atan2(mid.y(), mid.x()) - azimuth0, 2 * M_PI));
+  EXPECT_GT(turn, 0.04);
+  EXPECT_LT(turn, M_PI / 2);
+  // A plate over the whole scene and a clearance that reaches it from every azimuth.
+  writeObj(dir + "/roof.obj", test::box({-100, -100, 20}, {100, 100, 21}));
+  cfg.scene.obstacles[0].mesh = dir + "/roof.obj";
+  cfg.start_clearance = 50.0;
+  try {
+    Simulator blocked(cfg);
+    ADD_FAILURE() << "a start within 50 m of the roof was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robots"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start_clearance"), std::string::npos) << e.what();
+  }
+}
+
 // Surroundings are sized and placed by the target: two walls along its long side at the gap,
 // trees on the ring outside it; all are obstacles (the camera sees them as such, they block
 // flights), and the trees' azimuths follow the seed.

@@ -41,12 +41,14 @@ SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
   robots.get("start_standoff", &c.start_standoff);
   robots.get("start_height_factor", &c.start_height_factor);
   robots.get("start_spacing", &c.start_spacing);
+  robots.get("start_clearance", &c.start_clearance);
   double pitch_deg = 0.0;
   robots.get("camera_pitch_deg", &pitch_deg);
   robots.rejectUnknownKeys();
   robots.checkRange("count", c.num_robots, 1, 1000);
   robots.checkPositive("start_distance_factor", c.start_distance_factor);
   robots.checkNonNegative("start_spacing", c.start_spacing);
+  robots.checkNonNegative("start_clearance", c.start_clearance);
   robots.checkNonNegative("start_standoff", c.start_standoff);
   robots.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
   c.camera_pitch = pitch_deg * M_PI / 180.0;
@@ -89,28 +91,67 @@ Simulator::Simulator(const SimulatorConfig& config)
     const Eigen::AlignedBox3f& b = scene_->targetBounds();
     const Eigen::Vector3d centre = b.center().cast<double>();
     const double height = b.min().z() + config.start_height_factor * b.sizes().z();
-    const double azimuth = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
-    const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
-    double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
-    if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
-      const double hx = 0.5 * b.sizes().x(), hy = 0.5 * b.sizes().y();
-      auto off = [&](double r) {  // horizontal distance of the ray's point r to the box
-        const Eigen::Vector2d q = (r * radial).head<2>();
-        return std::hypot(std::max(0.0, std::abs(q.x()) - hx), std::max(0.0, std::abs(q.y()) - hy));
-      };
-      double lo = 0.0, hi = std::hypot(hx, hy) + config.start_standoff;  // off(hi) >= standoff
-      for (int k = 0; k < 60; ++k) (off(0.5 * (lo + hi)) < config.start_standoff ? lo : hi) = 0.5 * (lo + hi);
-      radius = hi;
+    const double drawn = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const auto starts = [&](double azimuth) {
+      const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
+      double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
+      if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
+        const double hx = 0.5 * b.sizes().x(), hy = 0.5 * b.sizes().y();
+        auto off = [&](double r) {  // horizontal distance of the ray's point r to the box
+          const Eigen::Vector2d q = (r * radial).head<2>();
+          return std::hypot(std::max(0.0, std::abs(q.x()) - hx), std::max(0.0, std::abs(q.y()) - hy));
+        };
+        double lo = 0.0, hi = std::hypot(hx, hy) + config.start_standoff;  // off(hi) >= standoff
+        for (int k = 0; k < 60; ++k) (off(0.5 * (lo + hi)) < config.start_standoff ? lo : hi) = 0.5 * (lo + hi);
+        radius = hi;
+      }
+      const Eigen::Vector3d tangent(-radial.y(), radial.x(), 0.0);
+      std::vector<Eigen::Vector3d> p(n);
+      for (int i = 0; i < n; ++i) {
+        p[i] = centre + radius * radial + (i - 0.5 * (n - 1)) * config.start_spacing * tangent;
+        p[i].z() = height;
+      }
+      return p;
+    };
+    // A start inside an obstacle (a tree, a wall) or touching one would trap or blind the robot:
+    // the team turns from the drawn azimuth in 5 degree steps, alternately each way, to the
+    // nearest azimuth where every robot is start_clearance from every obstacle. Without obstacles
+    // near the ring, the drawn one.
+    std::vector<Eigen::Vector3d> p;
+    for (int k = 0;; ++k) {
+      if (k >= 72)
+        throw InputError("robots", "no start azimuth leaves all " + std::to_string(n) + " robots " +
+                                       std::to_string(config.start_clearance) +
+                                       " m (robots:start_clearance) from every obstacle; change "
+                                       "start_distance_factor, start_standoff, start_height_factor or start_spacing");
+      const double step = (k % 2 ? 1 : -1) * ((k + 1) / 2) * (5.0 * M_PI / 180.0);
+      p = starts(drawn + step);
+      bool clear = true;
+      for (int i = 0; i < n && clear; ++i) clear = startIsClear(p[i], config.start_clearance);
+      if (clear) break;
     }
-    const Eigen::Vector3d tangent(-radial.y(), radial.x(), 0.0);
-    for (int i = 0; i < n; ++i) {
-      const double offset = (i - 0.5 * (n - 1)) * config.start_spacing;
-      Eigen::Vector3d p = centre + radius * radial + offset * tangent;
-      p.z() = height;
-      robots_[i].pose = poseFromXYZYaw(p, yawFacing(p, centre));
-    }
+    for (int i = 0; i < n; ++i) robots_[i].pose = poseFromXYZYaw(p[i], yawFacing(p[i], centre));
   }
   for (int i = 0; i < n; ++i) noise_rngs_.emplace_back(config.seed * 1000003ULL + static_cast<std::uint64_t>(i));
+}
+
+bool Simulator::startIsClear(const Eigen::Vector3d& p, double clearance) const {
+  if (clearance <= 0.0) return true;
+  if (scene_->insideGeometry(p)) return false;
+  // 26 directions (the cube's faces, edges and corners): no obstacle within `clearance` (the
+  // target's distance and the height above ground are the start rule's own).
+  std::vector<Eigen::Vector3f> origins, dirs;
+  for (int i = 0; i < 27; ++i) {
+    const int x = i % 3 - 1, y = (i / 3) % 3 - 1, z = i / 9 - 1;
+    if (x == 0 && y == 0 && z == 0) continue;
+    origins.push_back(p.cast<float>());
+    dirs.push_back(Eigen::Vector3f(x, y, z).normalized());
+  }
+  std::vector<RayHit> hits;
+  scene_->rayCaster().castRays(origins, dirs, static_cast<float>(clearance), &hits);
+  for (const RayHit& h : hits)
+    if (!std::isinf(h.distance) && h.label == Label::kObstacle) return false;
+  return true;
 }
 
 void Simulator::checkId(int id) const {

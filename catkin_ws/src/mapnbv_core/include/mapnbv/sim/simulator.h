@@ -36,6 +36,9 @@ struct SimulatorConfig {
   double start_standoff = 0.0;
   double start_height_factor = 0.5;    // * target height above its base
   double start_spacing = 1.0;          // metres between neighbouring robots
+  // No random start inside an obstacle or within this many metres of one: the team turns from the
+  // drawn azimuth to the nearest clear one (0: no check).
+  double start_clearance = 1.0;
   // Camera mount: pitch of the camera below the horizon (rad), fixed for the paper's yaw-only setup.
   double camera_pitch = 0.0;
   int render_threads = 0;
@@ -101,6 +104,8 @@ class Simulator {
     std::size_t next = 0;
   };
   void checkId(int id) const;
+  // Not inside any geometry, and no obstacle within `clearance` metres of p.
+  bool startIsClear(const Eigen::Vector3d& p, double clearance) const;
 
   SimulatorConfig config_;
   std::unique_ptr<Scene> scene_;
