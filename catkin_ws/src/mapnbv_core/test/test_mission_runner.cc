@@ -71,6 +71,36 @@ TEST(MissionRunner, OutOfRangeRobotsPlanAlone) {
   EXPECT_EQ(records.front().subgraph_size, 1);
 }
 
+// The batch runner knows the scene's ground; a planner told a lower one would fly under it.
+TEST(MissionRunner, APlannerGroundBelowTheScenesIsAnError) {
+  MissionConfig c = boxMission("runner_ground");
+  c.sim.scene.ground_plane.enabled = true;
+  c.sim.scene.ground_plane.height = 0.0;
+  c.strategy.planner.candidates.min_height = 0.5;
+  EXPECT_NO_THROW(MissionRunner{c});
+  c.sim.scene.ground_plane.height = -0.5;  // a planner ground above the scene's only costs views
+  EXPECT_NO_THROW(MissionRunner{c});
+  c.sim.scene.ground_plane.height = 2.0;
+  c.strategy.planner.path.ground_height = 2.0;
+  try {
+    MissionRunner runner(c);
+    ADD_FAILURE() << "a view space under the ground was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner:candidates:ground_height"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scene:ground_plane:height"), std::string::npos) << e.what();
+  }
+  c.strategy.planner.candidates.ground_height = 2.0;
+  c.strategy.planner.path.ground_height = 0.0;
+  try {
+    MissionRunner runner(c);
+    ADD_FAILURE() << "paths under the ground were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner:path_planner:ground_height"), std::string::npos) << e.what();
+  }
+  c.strategy.planner.path.ground_height = 2.0;
+  EXPECT_NO_THROW(MissionRunner{c});
+}
+
 TEST(MissionRunner, SameSeedSameMission) {
   const auto a = MissionRunner(boxMission("runner_seed_a")).run();
   const auto b = MissionRunner(boxMission("runner_seed_b")).run();

@@ -108,6 +108,19 @@ MissionRunner::MissionRunner(const MissionConfig& config)
   sc.planner.camera_pitch = config.sim.camera_pitch;
   sc.planner.candidates.team_size = sim_.numRobots();  // view spaces follow the team
   sc.seed = config.sim.seed;
+  // The planner is told where the ground is (the ROS planner cannot see the simulator's scene);
+  // here both are known, and a ground above the planner's would put views and paths under it.
+  if (config.sim.scene.ground_plane.enabled) {
+    const double ground = config.sim.scene.ground_plane.height;
+    const auto below = [&](const std::string& key, double planner_ground) {
+      if (planner_ground < ground - 1e-6)
+        throw InputError(key, "is " + std::to_string(planner_ground) + " m, below the scene's ground plane at " +
+                                  std::to_string(ground) + " m (scene:ground_plane:height): views and paths would "
+                                  "go under the ground; set it to the scene's ground height");
+    };
+    if (sc.planner.candidates.min_height > -1e8) below("planner:candidates:ground_height", sc.planner.candidates.ground_height);
+    below("planner:path_planner:ground_height", sc.planner.path.ground_height);
+  }
   strategy_ = TeamStrategy::create(sc);
   // When everyone always hears everyone (central server, or subgraphs without a range limit),
   // every robot integrates the same captures in the same order: one fused state serves them
