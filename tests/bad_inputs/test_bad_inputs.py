@@ -4,16 +4,14 @@ naming the file or key and what was expected. Starts its own ROS master on a fre
 roslaunch)."""
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import free_port, ros_env, stop  # noqa: E402
+from mapnbv_test_utils import free_port, ros_env, start_master, stop  # noqa: E402
 BOX = os.path.join(HERE, "..", "sensing_two_robots", "target_box.obj")
 
 
@@ -23,15 +21,8 @@ class NodesRejectBadInput(unittest.TestCase):
     def setUpClass(cls):
         cls.port = free_port()
         cls.env = ros_env(os.environ, cls.port)
-        cls.master = subprocess.Popen(["rosmaster", "--core", "-p", str(cls.port)], env=cls.env,
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        cls.master = start_master(cls.port, cls.env)
         cls.addClassCleanup(stop, cls.master)  # also when the rest of setUpClass fails
-        deadline = time.time() + 20
-        while time.time() < deadline:
-            with socket.socket() as s:
-                if s.connect_ex(("127.0.0.1", cls.port)) == 0:
-                    break
-            time.sleep(0.1)
         cls.dir = tempfile.mkdtemp(prefix="mapnbv_bad_inputs_")
         shutil.copy(BOX, os.path.join(cls.dir, "box.obj"))
 

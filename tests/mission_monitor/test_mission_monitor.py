@@ -13,7 +13,7 @@ import unittest
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from mapnbv_test_utils import free_port, remove_test_output, ros_env, stop  # noqa: E402
+from mapnbv_test_utils import free_port, remove_test_output, ros_env, start_master, stop  # noqa: E402
 
 
 def cube_surface(n=10, size=2.0):
@@ -35,20 +35,10 @@ class MissionMonitorAlone(unittest.TestCase):
     def setUpClass(cls):
         cls.port = free_port()
         cls.env = ros_env(os.environ, cls.port)
-        cls.master = subprocess.Popen(["rosmaster", "--core", "-p", str(cls.port)], env=cls.env,
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        cls.master = start_master(cls.port, cls.env)
         cls.addClassCleanup(stop, cls.master)
         os.environ.update(ROS_MASTER_URI=cls.env["ROS_MASTER_URI"], ROS_IP="127.0.0.1")
         import rospy
-        deadline = time.time() + 30
-        while True:  # the master takes a moment to listen
-            try:
-                rospy.get_master().getPid()
-                break
-            except Exception:
-                if time.time() > deadline:
-                    raise AssertionError("the test's ROS master did not start on port %d" % cls.port)
-                time.sleep(0.1)
         rospy.init_node("check_mission_monitor", anonymous=True, disable_signals=True)
 
     def start_monitor(self, name, mission_timeout):

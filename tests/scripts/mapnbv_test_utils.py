@@ -24,6 +24,22 @@ def ros_env(environ, port):
     return dict(environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
 
 
+def start_master(port, env, timeout=30):
+    """A ROS master on 127.0.0.1:port in a process group of its own (end it with stop()), once it
+    accepts connections; raises AssertionError if it does not within `timeout` s."""
+    p = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + timeout
+    while True:
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                return p
+        if p.poll() is not None or time.time() > deadline:
+            stop(p)
+            raise AssertionError("the test's ROS master did not start on port %d" % port)
+        time.sleep(0.1)
+
+
 def run_ros_mission(out_dir, scene, seed, num_robots=2, motion_mode="fly", timeout=300, extra_args=()):
     """Runs main_job.launch (simulator, relay, per-robot nodelets, mission monitor) with its own
     master; returns the rows of metrics.csv. Raises AssertionError if the mission did not end.
