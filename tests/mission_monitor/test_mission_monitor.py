@@ -112,6 +112,38 @@ class MissionMonitorAlone(unittest.TestCase):
             self.assertIn("Mission completed", f.read())
         self.assertIn("came before /simulator/ground_truth", open(log).read())
 
+    def test_corrupt_clouds_are_rejected_and_the_last_good_one_kept(self):
+        from mapnbv_msgs.msg import TargetInfo
+        from sensor_msgs.msg import PointField
+        p, results, log = self.start_monitor("corrupt", mission_timeout=120)
+        pubs = self.publishers()
+        truth = cube_surface()
+        bad = self.cloud(truth)
+        bad.fields[0].datatype = PointField.FLOAT64  # x as a double: not what a fused cloud holds
+        pubs["truth"].publish(bad)
+        pubs["fused"].publish(self.cloud([q for q in truth if q[2] > 0.99]))
+        time.sleep(0.5)
+        pubs["fused"].publish(bad)
+        time.sleep(0.5)
+        self.assertIsNone(p.poll(), "a corrupt cloud ended the monitor:\n" + open(log).read())
+        pubs["truth"].publish(self.cloud(truth))
+        pubs["target"].publish(TargetInfo(size=2.0, mesh="cube"))
+        time.sleep(0.5)
+        pubs["status"].publish(self.status(0, "stopped"))
+        try:
+            code = p.wait(60)
+        except subprocess.TimeoutExpired:
+            self.fail("the mission did not end:\n" + open(log).read())
+        self.assertEqual(code, 0, open(log).read())
+        with open(os.path.join(results, "metrics.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 1, rows)
+        self.assertAlmostEqual(float(rows[0]["coverage"]), 100 / 600, delta=0.05)  # the good cloud's top face
+        text = open(log).read()
+        self.assertIn("rejected the ground truth", text)
+        self.assertIn("rejected robot 0's fused cloud", text)
+        self.assertIn("FLOAT32", text)
+
     def test_no_ground_truth_ever_ends_at_the_timeout_naming_it(self):
         p, results, log = self.start_monitor("never", mission_timeout=3)
         pubs = self.publishers()

@@ -87,7 +87,12 @@ class MissionMonitor {
             "coverage_strict,fscore_strict,cd_l2_accuracy,prepare_ms,select_ms,claim_wait_ms\n";
     subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>("/simulator/ground_truth", 1, [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
       std::lock_guard<std::mutex> l(mutex_);
-      ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
+      try {
+        ground_truth_ = mapnbv_ros::fromPointCloud2(*m, "/simulator/ground_truth");
+      } catch (const mapnbv::InputError& e) {  // the monitor must live on to write what it has
+        ROS_ERROR("mission monitor: rejected the ground truth: %s", e.what());
+        return;
+      }
       if (ground_truth_.empty()) ROS_WARN("mission monitor: /simulator/ground_truth is an empty cloud; rounds wait for one with points");
       scorePending();
     }));
@@ -107,7 +112,13 @@ class MissionMonitor {
         robots_[i].state = *m;
       }));
       subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>(ns + "fused_cloud", 2, [this, i](const sensor_msgs::PointCloud2::ConstPtr& m) {
-        auto c = mapnbv_ros::fromPointCloud2(*m, "fused_cloud");
+        mapnbv::PointCloud c;
+        try {
+          c = mapnbv_ros::fromPointCloud2(*m, "/" + prefix_ + std::to_string(i) + "/fused_cloud");
+        } catch (const mapnbv::InputError& e) {  // keep the robot's last good cloud
+          ROS_ERROR("mission monitor: rejected robot %d's fused cloud: %s", i, e.what());
+          return;
+        }
         std::lock_guard<std::mutex> l(mutex_);
         robots_[i].fused = std::move(c);
       }));
