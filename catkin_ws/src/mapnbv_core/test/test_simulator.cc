@@ -192,6 +192,45 @@ TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
   }
 }
 
+// A cross-shaped object: its box's corners are empty. From the box, a start on a diagonal is
+// far from any surface (a short-range camera would see nothing); from the surface, every start
+// is start_standoff from the nearest point of it.
+TEST(Simulator, StartStandoffFromTheSurface) {
+  const std::string dir = test::tempDir("sim_standoff_surface");
+  TriangleMesh cross = test::box({-15, -1, 0}, {15, 1, 3});
+  cross.append(test::box({-1, -15, 0}, {1, 15, 3}));
+  writeObj(dir + "/cross.obj", cross);
+  SimulatorConfig cfg;
+  cfg.scene.target.mesh = dir + "/cross.obj";
+  cfg.scene.target.placement.anchor = "origin";
+  cfg.scene.ground_truth.samples = 4000;
+  cfg.camera.width = 32;
+  cfg.camera.height = 24;
+  cfg.num_robots = 1;
+  cfg.start_spacing = 0.0;
+  cfg.start_standoff = 5.0;
+  const auto gap = [](const Simulator& sim) {
+    const Eigen::Vector3d p = sim.robot(0).pose.translation();
+    double best = 1e9;
+    for (const auto& q : sim.scene().groundTruth()) best = std::min(best, (q.cast<double>() - p).norm());
+    return best;
+  };
+  double worst_box = 0.0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    cfg.seed = seed;
+    cfg.start_standoff_from = "box";
+    worst_box = std::max(worst_box, gap(Simulator(cfg)));
+    cfg.start_standoff_from = "surface";
+    const Simulator sim(cfg);
+    EXPECT_NEAR(gap(sim), 5.0, 0.01) << seed;
+    EXPECT_NEAR(sim.robot(0).pose.translation().z(), 1.5, 1e-9) << seed;  // half the height, as before
+  }
+  EXPECT_GT(worst_box, 8.0);  // some diagonal start from the box is far from the arms
+  ConfigReader bad(YAML::Load("scene: {target: {mesh: " + dir + "/cross.obj}}\nrobots: {start_standoff_from: hull}"),
+                   "sim.yaml");
+  EXPECT_THROW(SimulatorConfig::fromConfig(bad), InputError);
+}
+
 // A random start inside an obstacle (a tree on the start ring) would trap or blind the team: it
 // turns to the nearest azimuth (5 degree steps) where every robot is start_clearance from every
 // obstacle; with no azimuth clear, an InputError naming robots.

@@ -39,6 +39,7 @@ SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
   robots.get("initial_poses", &poses);
   robots.get("start_distance_factor", &c.start_distance_factor);
   robots.get("start_standoff", &c.start_standoff);
+  robots.get("start_standoff_from", &c.start_standoff_from);
   robots.get("start_height_factor", &c.start_height_factor);
   robots.get("start_spacing", &c.start_spacing);
   robots.get("start_clearance", &c.start_clearance);
@@ -50,6 +51,7 @@ SimulatorConfig SimulatorConfig::fromConfig(ConfigReader& r) {
   robots.checkNonNegative("start_spacing", c.start_spacing);
   robots.checkNonNegative("start_clearance", c.start_clearance);
   robots.checkNonNegative("start_standoff", c.start_standoff);
+  robots.checkOneOf("start_standoff_from", c.start_standoff_from, {"box", "surface"});
   robots.checkRange("camera_pitch_deg", pitch_deg, -90.0, 90.0);
   c.camera_pitch = pitch_deg * M_PI / 180.0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -95,7 +97,26 @@ Simulator::Simulator(const SimulatorConfig& config)
     const auto starts = [&](double azimuth) {
       const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
       double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
-      if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
+      if (config.start_standoff > 0.0 && config.start_standoff_from == "surface") {
+        // The box's corners are often empty air (an airliner's between nose and wingtip): from
+        // outside, inwards in 0.5 m steps to the first point this close to the surface, refined.
+        const PointCloud& surface = scene_->groundTruth();
+        const auto gap = [&](double r) {
+          Eigen::Vector3d q = centre + r * radial;
+          q.z() = height;
+          double best = std::numeric_limits<double>::infinity();
+          for (const auto& s : surface) best = std::min(best, (s.cast<double>() - q).squaredNorm());
+          return std::sqrt(best);
+        };
+        double hi = 0.5 * b.sizes().head<2>().norm() + config.start_standoff + 1.0, lo = hi;  // gap(hi) > standoff
+        while (lo > 0.0 && gap(lo) > config.start_standoff) lo -= 0.5;
+        if (lo <= 0.0) lo = 0.0;  // no surface that close on this ray: as close as the centre
+        else {
+          hi = lo + 0.5;
+          for (int k = 0; k < 30; ++k) (gap(0.5 * (lo + hi)) > config.start_standoff ? hi : lo) = 0.5 * (lo + hi);
+        }
+        radius = hi;
+      } else if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
         const double hx = 0.5 * b.sizes().x(), hy = 0.5 * b.sizes().y();
         auto off = [&](double r) {  // horizontal distance of the ray's point r to the box
           const Eigen::Vector2d q = (r * radial).head<2>();

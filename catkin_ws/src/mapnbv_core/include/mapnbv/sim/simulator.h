@@ -34,6 +34,10 @@ struct SimulatorConfig {
   // > 0: instead, on the start azimuth's ray where it is this many metres (horizontally) from
   // the target's bounding box (a large object: the team starts within its cameras' range).
   double start_standoff = 0.0;
+  // "box": start_standoff from the bounding box (horizontally); "surface": from the nearest point
+  // of the target's surface (3D, at the start height), so that a camera of that range sees it
+  // even where the box's corner is empty.
+  std::string start_standoff_from = "box";
   double start_height_factor = 0.5;    // * target height above its base
   double start_spacing = 1.0;          // metres between neighbouring robots
   // No random start inside an obstacle or within this many metres of one: the team turns from the
