@@ -194,6 +194,31 @@ TEST(MissionRunner, StrategyRegistryKnowsEveryStrategyAndRejectsTypos) {
   }
 }
 
+// A robot that sees nothing of the object (a short-range camera, too far out) holds its position
+// and captures again, status no_gain, as the ROS planner does; its team goes on. It used to end
+// the whole mission with an error (every FlightGear airliner of benchmark_hard).
+TEST(MissionRunner, ARobotThatSeesNothingHoldsAndTheMissionGoesOn) {
+  for (const char* type : {"map_nbv", "io_ip", "centralized_greedy", "centralized_optimal", "frontier", "oracle", "random"}) {
+    MissionConfig c = boxMission(std::string("blind_") + type);
+    c.strategy.type = type;
+    c.sim.camera.max_range = 4.0;  // the team starts ~6.5 m from the centre, facing it
+    c.stopping.max_iterations = 3;
+    c.sim.initial_poses = {{Eigen::Vector3d(0, -20, 1.5), M_PI / 2}, {Eigen::Vector3d(0, -4, 1.5), M_PI / 2}};
+    std::vector<RoundRecord> records;
+    ASSERT_NO_THROW(records = MissionRunner(c).run()) << type;
+    bool far_held = false, near_planned = false;
+    for (const auto& r : records) {
+      if (r.robot == 0 && r.status == "no_gain" && r.round == 0) far_held = true;
+      if (r.robot == 1 && r.round == 0) near_planned = r.robot_points > 0;
+    }
+    EXPECT_TRUE(near_planned) << type;  // robot 1 sees the L's wall 3 m ahead
+    // Robot 0, 20 m out, has seen nothing in round 0 unless it shares robot 1's view (all but io_ip).
+    if (std::string(type) == "io_ip") EXPECT_TRUE(far_held) << type;
+    EXPECT_FALSE(records.empty()) << type;
+    EXPECT_GT(records.back().team.coverage, 0.0) << type;
+  }
+}
+
 TEST(MissionRunner, CentralizedOptimalSeesAtLeastAsMuchAsGreedyInItsFirstRound) {
   // Same start, same central fusion: the exact assignment's first round cannot see less of the
   // prediction than the greedy one; what it does see shows up in the team's points.

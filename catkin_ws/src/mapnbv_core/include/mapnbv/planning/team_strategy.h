@@ -119,6 +119,10 @@ class TeamStrategy {
 
 // Converts a planner decision into a robot plan (shared by the strategies built on NbvPlanner).
 RobotPlan planFromDecision(int robot, const NbvDecision& d);
+// A robot that has seen nothing of the object yet (its camera's range falls short of it, its
+// subgraph has no observation): no view to plan from, so it holds its position and captures
+// again, as the ROS planner does (status no_gain); the mission goes on with the others.
+RobotPlan holdingPlan(int robot);
 // The candidates of a decision as summaries.
 std::vector<CandidateSummary> summarize(const std::vector<CandidateEvaluation>& candidates);
 

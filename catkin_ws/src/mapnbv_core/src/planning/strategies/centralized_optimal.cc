@@ -29,7 +29,10 @@ class CentralizedOptimalStrategy : public TeamStrategy {
     // Central fusion: every robot holds the same fused cloud, the server's.
     const ObservationFusion& fusion = *in.robots.front().fusion;
     const PointCloud observed = fusion.objectCloud().points();
-    if (observed.empty()) throw InputError("central observed cloud", "no object points seen yet");
+    if (observed.empty()) {  // nobody has seen the object yet
+      for (const RobotInput& r : in.robots) out.plans.push_back(holdingPlan(r.id));
+      return out;
+    }
     const auto prediction = std::make_shared<const PointCloud>(predictor_->predict(observed));
     const PointCloud& predicted = *prediction;
     const auto t_assign = std::chrono::steady_clock::now();

@@ -27,7 +27,10 @@ class FrontierStrategy : public TeamStrategy {
     for (const RobotInput& r : in.robots) {
       const auto t0 = std::chrono::steady_clock::now();
       const PointCloud observed = r.fusion->objectCloud().points();
-      if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
+      if (observed.empty()) {
+        out.plans.push_back(holdingPlan(r.id));
+        continue;
+      }
       const SceneOccupancy& map = r.fusion->occupancy();
       const std::vector<CandidateView> views = frontierCandidateViews(observed, config_.frontier);
       const FrontierGeometry geometry = frontierGeometry(observed, config_.frontier);

@@ -24,7 +24,10 @@ class RandomViewStrategy : public TeamStrategy {
     for (const RobotInput& r : in.robots) {
       const auto t0 = std::chrono::steady_clock::now();
       const PointCloud observed = r.fusion->objectCloud().points();
-      if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
+      if (observed.empty()) {
+        out.plans.push_back(holdingPlan(r.id));
+        continue;
+      }
       const std::vector<CandidateView> views = generateCandidateViews(observed, config_.planner.candidates, &r.fusion->occupancy());
       std::vector<int> order(views.size());
       std::iota(order.begin(), order.end(), 0);

@@ -24,13 +24,15 @@ class SequentialGreedyStrategy : public TeamStrategy {
   TeamRoundResult decideRound(const TeamRoundInput& in) override {
     TeamRoundResult out;
     std::vector<std::shared_ptr<const PointCloud>> predictions;
-    std::vector<PreparedDecision> prepared;
+    std::vector<PreparedDecision> prepared;  // of the robots that have seen something: `planning`
+    std::vector<std::size_t> planning;
     std::shared_ptr<const PointCloud> shared_prediction;  // central server: one prediction
     double slowest_prepare = 0.0;
     for (std::size_t i = 0; i < in.robots.size(); ++i) {
       const RobotInput& r = in.robots[i];
       const PointCloud observed = r.fusion->objectCloud().points();
-      if (observed.empty()) throw InputError("robot " + std::to_string(r.id) + " observed cloud", "no object points seen yet");
+      if (observed.empty()) continue;  // holds (below); claims nothing
+      planning.push_back(i);
       std::shared_ptr<const PointCloud> predicted = shared_prediction;
       if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
       if (predictOncePerGroup()) shared_prediction = predicted;
@@ -42,11 +44,16 @@ class SequentialGreedyStrategy : public TeamStrategy {
     }
     out.decision_ms = slowest_prepare;
     std::vector<Claim> claims;  // of the lower IDs of this group, this round
-    for (std::size_t i = 0; i < in.robots.size(); ++i) {
+    for (std::size_t i = 0, j = 0; i < in.robots.size(); ++i) {
       const RobotInput& r = in.robots[i];
-      const NbvDecision d = planner_.decide(prepared[i], claims);
+      if (j == planning.size() || planning[j] != i) {
+        out.plans.push_back(holdingPlan(r.id));
+        continue;
+      }
+      const NbvDecision d = planner_.decide(prepared[j], claims);
       RobotPlan p = planFromDecision(r.id, d);
-      p.prediction = predictions[i];
+      p.prediction = predictions[j];
+      ++j;
       if (config_.planner.refute_unseen) looked_[r.id] = p.chosen() ? d.chosen().new_voxels : std::vector<VoxelKey>{};
       if (p.chosen() && in.robots.size() > 1) {
         const CandidateEvaluation& e = d.chosen();

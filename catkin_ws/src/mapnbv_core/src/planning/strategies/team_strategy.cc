@@ -59,6 +59,13 @@ RobotPlan planFromDecision(int robot, const NbvDecision& d) {
   return p;
 }
 
+RobotPlan holdingPlan(int robot) {
+  RobotPlan p;
+  p.robot = robot;
+  p.status = NbvDecision::Status::kNoGain;
+  return p;
+}
+
 namespace strategies {
 
 Eigen::AlignedBox3d boundingBox(const PointCloud& cloud) {
