@@ -37,7 +37,7 @@ camera:
   noise_stddev: 0.01
 robots:
   count: 4
-  start_standoff: 12.0        # m from the object's surface (start_standoff_from): within the cameras' 25 m
+  start_standoff: 12.0        # m (horizontally) from the object's footprint (start_standoff_from): within the cameras' 25 m
   start_standoff_from: surface  # not from its box, whose corners are empty air around an airliner
   start_height_factor: 0.5
   start_spacing: 3.0

@@ -194,7 +194,7 @@ TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
 
 // A cross-shaped object: its box's corners are empty. From the box, a start on a diagonal is
 // far from any surface (a short-range camera would see nothing); from the surface, every start
-// is start_standoff from the nearest point of it.
+// is start_standoff (horizontally) from the nearest point of it.
 TEST(Simulator, StartStandoffFromTheSurface) {
   const std::string dir = test::tempDir("sim_standoff_surface");
   TriangleMesh cross = test::box({-15, -1, 0}, {15, 1, 3});
@@ -212,7 +212,7 @@ TEST(Simulator, StartStandoffFromTheSurface) {
   const auto gap = [](const Simulator& sim) {
     const Eigen::Vector3d p = sim.robot(0).pose.translation();
     double best = 1e9;
-    for (const auto& q : sim.scene().groundTruth()) best = std::min(best, (q.cast<double>() - p).norm());
+    for (const auto& q : sim.scene().groundTruth()) best = std::min(best, (q.head<2>().cast<double>() - p.head<2>()).norm());
     return best;
   };
   double worst_box = 0.0;

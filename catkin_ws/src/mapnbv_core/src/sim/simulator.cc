@@ -99,13 +99,14 @@ Simulator::Simulator(const SimulatorConfig& config)
       double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
       if (config.start_standoff > 0.0 && config.start_standoff_from == "surface") {
         // The box's corners are often empty air (an airliner's between nose and wingtip): from
-        // outside, inwards in 0.5 m steps to the first point this close to the surface, refined.
+        // outside, inwards in 0.5 m steps to the first point this close (horizontally) to the
+        // object's footprint, refined. Horizontally, as from the box: in 3D the team would end
+        // above a ship's deck, 12 m from its masts.
         const PointCloud& surface = scene_->groundTruth();
         const auto gap = [&](double r) {
-          Eigen::Vector3d q = centre + r * radial;
-          q.z() = height;
+          const Eigen::Vector2d q = (centre + r * radial).head<2>();
           double best = std::numeric_limits<double>::infinity();
-          for (const auto& s : surface) best = std::min(best, (s.cast<double>() - q).squaredNorm());
+          for (const auto& s : surface) best = std::min(best, (s.head<2>().cast<double>() - q).squaredNorm());
           return std::sqrt(best);
         };
         double hi = 0.5 * b.sizes().head<2>().norm() + config.start_standoff + 1.0, lo = hi;  // gap(hi) > standoff

@@ -35,8 +35,8 @@ struct SimulatorConfig {
   // the target's bounding box (a large object: the team starts within its cameras' range).
   double start_standoff = 0.0;
   // "box": start_standoff from the bounding box (horizontally); "surface": from the nearest point
-  // of the target's surface (3D, at the start height), so that a camera of that range sees it
-  // even where the box's corner is empty.
+  // of the target's footprint (its surface seen from above), so that a camera of that range sees
+  // it even where the box's corner is empty.
   std::string start_standoff_from = "box";
   double start_height_factor = 0.5;    // * target height above its base
   double start_spacing = 1.0;          // metres between neighbouring robots
