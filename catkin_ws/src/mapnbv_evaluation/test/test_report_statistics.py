@@ -420,5 +420,6 @@ class TestSeedsReport(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    import junit_xml  # noqa: E402
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "..", "..", "tests", "scripts"))
+    import junit_xml  # noqa: E402  (shared with mapnbv_objects' suite)
     sys.exit(junit_xml.main(sys.modules[__name__], "mapnbv_evaluation.test_report_statistics", "test_report_statistics"))

@@ -13,9 +13,7 @@ import os
 import re
 import sys
 import tempfile
-import time
 import unittest
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -441,84 +439,7 @@ class TestAc3dCleaner(unittest.TestCase):
             self.assertTrue(os.path.exists(os.path.join(out, ".gitignore")))
 
 
-# --------------------------------------------------------------------------------------
-# JUnit XML output for catkin run_tests
-# --------------------------------------------------------------------------------------
-
-
-class _XmlResult(unittest.TextTestResult):
-    def __init__(self, *a, **k):
-        super().__init__(*a, **k)
-        self.cases = []
-        self._t0 = None
-
-    def startTest(self, test):
-        self._t0 = time.time()
-        super().startTest(test)
-
-    def _add(self, test, kind=None, text=""):
-        self.cases.append((test, kind, text, time.time() - (self._t0 or time.time())))
-
-    def addSuccess(self, test):
-        super().addSuccess(test)
-        self._add(test)
-
-    def addFailure(self, test, err):
-        super().addFailure(test, err)
-        self._add(test, "failure", self._exc_info_to_string(err, test))
-
-    def addError(self, test, err):
-        super().addError(test, err)
-        self._add(test, "error", self._exc_info_to_string(err, test))
-
-    def addSkip(self, test, reason):
-        super().addSkip(test, reason)
-        self._add(test, "skipped", reason)
-
-    def addSubTest(self, test, subtest, err):
-        super().addSubTest(test, subtest, err)
-        if err is not None:
-            kind = "failure" if issubclass(err[0], test.failureException) else "error"
-            self._add(subtest, kind, self._exc_info_to_string(err, test))
-
-
-def write_junit(path, result, suite_name="mapnbv_objects.test_generate_objects", total_time=0.0):
-    ts = ET.Element("testsuite", name=suite_name, tests=str(len(result.cases)),
-                    failures=str(sum(1 for c in result.cases if c[1] == "failure")),
-                    errors=str(sum(1 for c in result.cases if c[1] == "error")),
-                    skipped=str(sum(1 for c in result.cases if c[1] == "skipped")),
-                    time="%.3f" % total_time)
-    for test, kind, text, dt in result.cases:
-        tid = test.id()
-        if tid.startswith("__main__."):
-            tid = "test_generate_objects." + tid[len("__main__."):]
-        cls, _, name = tid.rpartition(".")
-        if " " in tid and not cls:  # subtests: "module.Class.test (params)"
-            cls, name = tid, tid
-        tc = ET.SubElement(ts, "testcase", classname=cls, name=name, time="%.3f" % dt)
-        if kind in ("failure", "error"):
-            el = ET.SubElement(tc, kind, message=text.strip().splitlines()[-1][:200] if text else kind)
-            el.text = text
-        elif kind == "skipped":
-            ET.SubElement(tc, "skipped", message=text)
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    ET.ElementTree(ts).write(path, encoding="utf-8", xml_declaration=True)
-
-
-def run_with_xml(path):
-    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
-    runner = unittest.TextTestRunner(resultclass=_XmlResult, verbosity=2)
-    t0 = time.time()
-    result = runner.run(suite)
-    write_junit(path, result, total_time=time.time() - t0)
-    return 0 if result.wasSuccessful() else 1
-
-
 if __name__ == "__main__":
-    if "--xml" in sys.argv:
-        i = sys.argv.index("--xml")
-        if i + 1 >= len(sys.argv):
-            sys.exit("--xml needs a file name")
-        sys.exit(run_with_xml(sys.argv[i + 1]))
-    unittest.main()
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "..", "..", "tests", "scripts"))
+    import junit_xml  # noqa: E402  (shared with mapnbv_evaluation's suites)
+    sys.exit(junit_xml.main(sys.modules[__name__], "mapnbv_objects.test_generate_objects", "test_generate_objects"))

@@ -1,6 +1,7 @@
-"""JUnit XML results for the package's plain unittest suites (catkin run_tests reads them).
+"""JUnit XML results for the packages' plain unittest suites (catkin run_tests reads them).
 
-A suite file ends with `sys.exit(junit_xml.main(sys.modules[__name__], "mapnbv_evaluation.NAME", "NAME"))`:
+A suite file puts this folder on sys.path and ends with
+`sys.exit(junit_xml.main(sys.modules[__name__], "PACKAGE.NAME", "NAME"))`:
 with `--xml RESULT.xml` it runs the module's tests, writes the XML and exits non-zero on a
 failure; without it, unittest's own command line.
 """
