@@ -111,8 +111,7 @@ Simulator::Simulator(const SimulatorConfig& config)
         };
         double hi = 0.5 * b.sizes().head<2>().norm() + config.start_standoff + 1.0, lo = hi;  // gap(hi) > standoff
         while (lo > 0.0 && gap(lo) > config.start_standoff) lo -= 0.5;
-        if (lo <= 0.0) lo = 0.0;  // no surface that close on this ray: as close as the centre
-        else {
+        if (lo > 0.0) {  // else no part of the object comes that close to this ray: the far start
           hi = lo + 0.5;
           for (int k = 0; k < 30; ++k) (gap(0.5 * (lo + hi)) > config.start_standoff ? hi : lo) = 0.5 * (lo + hi);
         }
