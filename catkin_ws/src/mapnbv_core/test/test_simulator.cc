@@ -231,6 +231,37 @@ TEST(Simulator, StartStandoffFromTheSurface) {
   EXPECT_THROW(SimulatorConfig::fromConfig(bad), InputError);
 }
 
+// A ship: a low, long hull and a tall thin mast. From half the box's height (20 m) a level camera
+// 8 m from the hull would see only the mast; from the surface the start comes down to the hull.
+TEST(Simulator, StartFromTheSurfaceSeesTheNearestPart) {
+  const std::string dir = test::tempDir("sim_standoff_ship");
+  TriangleMesh ship = test::box({-30, -5, 0}, {30, 5, 4});
+  ship.append(test::box({-0.3f, -0.3f, 4}, {0.3f, 0.3f, 40}));
+  writeObj(dir + "/ship.obj", ship);
+  SimulatorConfig cfg;
+  cfg.scene.target.mesh = dir + "/ship.obj";
+  cfg.scene.target.placement.anchor = "origin";
+  cfg.scene.ground_truth.samples = 4000;
+  cfg.camera.width = 32;
+  cfg.camera.height = 24;  // 90 x 74 degrees
+  cfg.num_robots = 1;
+  cfg.start_spacing = 0.0;
+  cfg.start_standoff = 8.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    cfg.seed = seed;
+    cfg.start_standoff_from = "box";
+    EXPECT_NEAR(Simulator(cfg).robot(0).pose.translation().z(), 20.0, 1e-9) << seed;
+    cfg.start_standoff_from = "surface";
+    Simulator sim(cfg);
+    EXPECT_LE(sim.robot(0).pose.translation().z(), 4.0 + 0.8 * 8.0 * 0.75 + 1e-6) << seed;
+    const Capture c = sim.capture(0);
+    int hull = 0;
+    for (std::size_t k = 0; k < c.depth.data.size(); ++k)
+      hull += c.labels.data[k] == static_cast<std::uint8_t>(Label::kTarget) && std::isfinite(c.depth.data[k]);
+    EXPECT_GT(hull, 40) << seed;  // of 768 pixels: the hull fills the lower part of the image
+  }
+}
+
 // A random start inside an obstacle (a tree on the start ring) would trap or blind the team: it
 // turns to the nearest azimuth (5 degree steps) where every robot is start_clearance from every
 // obstacle; with no azimuth clear, an InputError naming robots.

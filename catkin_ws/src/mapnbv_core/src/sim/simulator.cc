@@ -97,16 +97,21 @@ Simulator::Simulator(const SimulatorConfig& config)
     const auto starts = [&](double azimuth) {
       const Eigen::Vector3d radial(std::cos(azimuth), std::sin(azimuth), 0.0);
       double radius = config.start_distance_factor * 0.5 * b.sizes().head<2>().norm() + 0.5 * config.start_spacing;
+      double z = height;
       if (config.start_standoff > 0.0 && config.start_standoff_from == "surface") {
         // The box's corners are often empty air (an airliner's between nose and wingtip): from
         // outside, inwards in 0.5 m steps to the first point this close (horizontally) to the
         // object's footprint, refined. Horizontally, as from the box: in 3D the team would end
         // above a ship's deck, 12 m from its masts.
         const PointCloud& surface = scene_->groundTruth();
+        double nearest_z = height;  // of the nearest surface point, at the last gap() asked
         const auto gap = [&](double r) {
           const Eigen::Vector2d q = (centre + r * radial).head<2>();
           double best = std::numeric_limits<double>::infinity();
-          for (const auto& s : surface) best = std::min(best, (s.head<2>().cast<double>() - q).squaredNorm());
+          for (const auto& s : surface) {
+            const double d = (s.head<2>().cast<double>() - q).squaredNorm();
+            if (d < best) best = d, nearest_z = s.z();
+          }
           return std::sqrt(best);
         };
         double hi = 0.5 * b.sizes().head<2>().norm() + config.start_standoff + 1.0, lo = hi;  // gap(hi) > standoff
@@ -116,6 +121,13 @@ Simulator::Simulator(const SimulatorConfig& config)
           for (int k = 0; k < 30; ++k) (gap(0.5 * (lo + hi)) > config.start_standoff ? hi : lo) = 0.5 * (lo + hi);
         }
         radius = hi;
+        // The nearest part must be within 80% of half the cameras' vertical field of view (a
+        // ship's hull, far below a start at half its mast height, would not be): the start
+        // height moves towards it where needed. Cameras look level, or camera_pitch down.
+        gap(radius);
+        const double reach = 0.8 * config.start_standoff * (0.5 * camera_.height()) / camera_.fy();
+        const double aim = nearest_z + config.start_standoff * std::tan(config.camera_pitch);
+        z = std::min(std::max(z, aim - reach), aim + reach);
       } else if (config.start_standoff > 0.0) {  // along the azimuth's ray, start_standoff from the box
         const double hx = 0.5 * b.sizes().x(), hy = 0.5 * b.sizes().y();
         auto off = [&](double r) {  // horizontal distance of the ray's point r to the box
@@ -130,7 +142,7 @@ Simulator::Simulator(const SimulatorConfig& config)
       std::vector<Eigen::Vector3d> p(n);
       for (int i = 0; i < n; ++i) {
         p[i] = centre + radius * radial + (i - 0.5 * (n - 1)) * config.start_spacing * tangent;
-        p[i].z() = height;
+        p[i].z() = z;
       }
       return p;
     };

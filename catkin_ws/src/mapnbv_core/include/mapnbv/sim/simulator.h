@@ -36,7 +36,8 @@ struct SimulatorConfig {
   double start_standoff = 0.0;
   // "box": start_standoff from the bounding box (horizontally); "surface": from the nearest point
   // of the target's footprint (its surface seen from above), so that a camera of that range sees
-  // it even where the box's corner is empty.
+  // it even where the box's corner is empty, and at a height (start_height_factor's, moved where
+  // needed) where that point is in the camera's vertical field of view.
   std::string start_standoff_from = "box";
   double start_height_factor = 0.5;    // * target height above its base
   double start_spacing = 1.0;          // metres between neighbouring robots
