@@ -28,6 +28,20 @@ SimulatorConfig boxConfig(const std::string& name) {
   return c;
 }
 
+// A random start around `mesh` (placed as written) for the start-rule tests: `robots` robots
+// `spacing` m apart, a 32 x 24 camera (90 x 74 degrees), `samples` ground-truth samples.
+SimulatorConfig randomStartConfig(const std::string& mesh, int robots, double spacing, int samples) {
+  SimulatorConfig c;
+  c.scene.target.mesh = mesh;
+  c.scene.target.placement.anchor = "origin";
+  c.scene.ground_truth.samples = samples;
+  c.camera.width = 32;
+  c.camera.height = 24;
+  c.num_robots = robots;
+  c.start_spacing = spacing;
+  return c;
+}
+
 int countLabel(const Capture& c, Label l) {
   int n = 0;
   for (auto v : c.labels.data) n += v == static_cast<std::uint8_t>(l);
@@ -175,14 +189,7 @@ TEST(Simulator, GimbalPitchFromTheLastWaypointLooksDownAtTheRoof) {
 TEST(Simulator, StartStandoffIsMeasuredFromTheBox) {
   const std::string dir = test::tempDir("sim_standoff");
   writeObj(dir + "/hull.obj", test::box({-30, -3, 0}, {30, 3, 4}));
-  SimulatorConfig cfg;
-  cfg.scene.target.mesh = dir + "/hull.obj";
-  cfg.scene.target.placement.anchor = "origin";
-  cfg.scene.ground_truth.samples = 500;
-  cfg.camera.width = 32;
-  cfg.camera.height = 24;
-  cfg.num_robots = 1;
-  cfg.start_spacing = 0.0;
+  SimulatorConfig cfg = randomStartConfig(dir + "/hull.obj", 1, 0.0, 500);
   cfg.start_standoff = 8.0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     cfg.seed = seed;
@@ -200,14 +207,7 @@ TEST(Simulator, StartStandoffFromTheSurface) {
   TriangleMesh cross = test::box({-15, -1, 0}, {15, 1, 3});
   cross.append(test::box({-1, -15, 0}, {1, 15, 3}));
   writeObj(dir + "/cross.obj", cross);
-  SimulatorConfig cfg;
-  cfg.scene.target.mesh = dir + "/cross.obj";
-  cfg.scene.target.placement.anchor = "origin";
-  cfg.scene.ground_truth.samples = 4000;
-  cfg.camera.width = 32;
-  cfg.camera.height = 24;
-  cfg.num_robots = 1;
-  cfg.start_spacing = 0.0;
+  SimulatorConfig cfg = randomStartConfig(dir + "/cross.obj", 1, 0.0, 4000);
   cfg.start_standoff = 5.0;
   const auto gap = [](const Simulator& sim) {
     const Eigen::Vector3d p = sim.robot(0).pose.translation();
@@ -238,14 +238,7 @@ TEST(Simulator, StartFromTheSurfaceSeesTheNearestPart) {
   TriangleMesh ship = test::box({-30, -5, 0}, {30, 5, 4});
   ship.append(test::box({-0.3f, -0.3f, 4}, {0.3f, 0.3f, 40}));
   writeObj(dir + "/ship.obj", ship);
-  SimulatorConfig cfg;
-  cfg.scene.target.mesh = dir + "/ship.obj";
-  cfg.scene.target.placement.anchor = "origin";
-  cfg.scene.ground_truth.samples = 4000;
-  cfg.camera.width = 32;
-  cfg.camera.height = 24;  // 90 x 74 degrees
-  cfg.num_robots = 1;
-  cfg.start_spacing = 0.0;
+  SimulatorConfig cfg = randomStartConfig(dir + "/ship.obj", 1, 0.0, 4000);
   cfg.start_standoff = 8.0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     cfg.seed = seed;
@@ -268,14 +261,7 @@ TEST(Simulator, StartFromTheSurfaceSeesTheNearestPart) {
 TEST(Simulator, RandomStartKeepsClearOfObstacles) {
   const std::string dir = test::tempDir("sim_start_clear");
   writeObj(dir + "/box.obj", test::box({-1, -1, 0}, {1, 1, 2}));
-  SimulatorConfig cfg;
-  cfg.scene.target.mesh = dir + "/box.obj";
-  cfg.scene.target.placement.anchor = "origin";
-  cfg.scene.ground_truth.samples = 500;
-  cfg.camera.width = 32;
-  cfg.camera.height = 24;
-  cfg.num_robots = 3;
-  cfg.start_spacing = 1.0;
+  SimulatorConfig cfg = randomStartConfig(dir + "/box.obj", 3, 1.0, 500);
   cfg.seed = 7;
   const Simulator free_sim(cfg);
   const Eigen::Vector3d drawn = free_sim.robot(1).pose.translation();  // the middle robot
