@@ -23,37 +23,36 @@ class SequentialGreedyStrategy : public TeamStrategy {
   // critical path: the slowest preparation plus the selections one after another.
   TeamRoundResult decideRound(const TeamRoundInput& in) override {
     TeamRoundResult out;
-    std::vector<std::shared_ptr<const PointCloud>> predictions;
-    std::vector<PreparedDecision> prepared;  // of the robots that have seen something: `planning`
-    std::vector<std::size_t> planning;
+    std::vector<std::shared_ptr<const PointCloud>> predictions(in.robots.size());
+    std::vector<PreparedDecision> prepared(in.robots.size());
+    std::vector<char> seen_something(in.robots.size(), 0);
     std::shared_ptr<const PointCloud> shared_prediction;  // central server: one prediction
     double slowest_prepare = 0.0;
     for (std::size_t i = 0; i < in.robots.size(); ++i) {
       const RobotInput& r = in.robots[i];
       const PointCloud observed = r.fusion->objectCloud().points();
       if (observed.empty()) continue;  // holds (below); claims nothing
-      planning.push_back(i);
+      seen_something[i] = 1;
       std::shared_ptr<const PointCloud> predicted = shared_prediction;
       if (!predicted) predicted = std::make_shared<const PointCloud>(prediction(observed, in));
       if (predictOncePerGroup()) shared_prediction = predicted;
       const bool claims_expected = i > 0;  // the lower IDs of the group claim before this robot selects
-      prepared.push_back(
-          planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy(), claims_expected, refuted(r.id, observed)));
-      predictions.push_back(predicted);
-      slowest_prepare = std::max(slowest_prepare, prepared.back().prepare_ms);
+      prepared[i] = planner_.prepare(r.pose, observed, *predicted, &r.fusion->occupancy(), claims_expected,
+                                     refuted(r.id, observed));
+      predictions[i] = predicted;
+      slowest_prepare = std::max(slowest_prepare, prepared[i].prepare_ms);
     }
     out.decision_ms = slowest_prepare;
     std::vector<Claim> claims;  // of the lower IDs of this group, this round
-    for (std::size_t i = 0, j = 0; i < in.robots.size(); ++i) {
+    for (std::size_t i = 0; i < in.robots.size(); ++i) {
       const RobotInput& r = in.robots[i];
-      if (j == planning.size() || planning[j] != i) {
+      if (!seen_something[i]) {
         out.plans.push_back(holdingPlan(r.id));
         continue;
       }
-      const NbvDecision d = planner_.decide(prepared[j], claims);
+      const NbvDecision d = planner_.decide(prepared[i], claims);
       RobotPlan p = planFromDecision(r.id, d);
-      p.prediction = predictions[j];
-      ++j;
+      p.prediction = predictions[i];
       if (config_.planner.refute_unseen) looked_[r.id] = p.chosen() ? d.chosen().new_voxels : std::vector<VoxelKey>{};
       if (p.chosen() && in.robots.size() > 1) {
         const CandidateEvaluation& e = d.chosen();
