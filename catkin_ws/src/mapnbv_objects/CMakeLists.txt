@@ -28,4 +28,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(pyunit test_generate_objects pyunit-test_generate_objects.xml
     COMMAND "${MAPNBV_OBJECTS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_generate_objects.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_generate_objects.xml"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  catkin_run_tests_target(pyunit test_fetch_flightgear pyunit-test_fetch_flightgear.xml
+    COMMAND "${MAPNBV_OBJECTS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_fetch_flightgear.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_fetch_flightgear.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -6,14 +6,15 @@ Sources: flightgear-data-ai and flightgear-data-models (installed under
 only, no textures) is copied into a git-ignored data folder (default <repo>/data/flightgear)
 as <class>/<id>.ac, and manifest.yaml is written there.  By default the copy is *cleaned*:
 helper objects (wakes, propeller discs, light cones, navigation lights, switches, ...) are
-removed from the AC3D object tree, together with their kids, and the parents' `kids`
-counts are fixed.  Use --no-clean for verbatim copies.
+removed from the AC3D object tree, together with their kids, and so are stray parts (small
+objects far from the rest of the model, which would set its size and box); the parents'
+`kids` counts are fixed.  Use --no-clean for verbatim copies.
 
 FlightGear models are Y up, X/Z horizontal, metres (AC3D convention); the manifest records
 up_axis: y so loaders can rotate to Z up.
 
 Usage:
-    fetch_flightgear.py [--out DIR] [--force] [--no-clean] [--install] [--classes a,b]
+    fetch_flightgear.py [--out DIR] [--force] [--no-clean] [--keep-strays] [--install] [--classes a,b]
 """
 
 import argparse
@@ -247,8 +248,9 @@ def _matches(name, patterns):
     return any(fnmatch.fnmatchcase(n, p.lower()) for p in patterns)
 
 
-def clean_ac(text, patterns=DROP_OBJECTS, warnings=None):
-    """Remove objects whose name matches `patterns` (with all their kids).
+def clean_ac(text, patterns=DROP_OBJECTS, warnings=None, strays=True):
+    """Remove objects whose name matches `patterns` (with all their kids), then, with
+    `strays`, the stray parts left (stray_objects).
 
     Returns (new_text, kept_count, dropped_count, dropped_names).  Top-level objects
     (the world) are never dropped.  Object counts include nested children."""
@@ -256,21 +258,147 @@ def clean_ac(text, patterns=DROP_OBJECTS, warnings=None):
     dropped_names = []
     dropped = [0]
 
-    def prune(obj):
+    def prune(obj, drop):
         keep = []
         for k in obj.kids:
-            if k.name and _matches(k.name, patterns) and not _matches(k.name, KEEP_OBJECTS):
+            if drop(k):
                 dropped[0] += k.count()
                 dropped_names.append(k.name)
             else:
-                prune(k)
+                prune(k, drop)
                 keep.append(k)
         obj.kids = keep
 
     for o in ac.objects:
-        prune(o)
+        prune(o, lambda k: k.name and _matches(k.name, patterns) and not _matches(k.name, KEEP_OBJECTS))
+    if strays:
+        stray = {id(k) for k in stray_objects(ac)}
+        for o in ac.objects:
+            prune(o, lambda k: id(k) in stray)
     kept = sum(o.count() for o in ac.objects)
     return ac.text(), kept, dropped[0], dropped_names
+
+
+# Stray parts: objects far from the rest of the model with a sliver of its surface. The
+# Trawler has six small cylinders 45-53 m off a 28 m hull (helpers, one of them under the
+# water line); they made its box 82 m long, so scaled to 150 m the hull was 52 m and a team
+# started by the box saw one cylinder and nothing else (results/benchmark_hard, seed 3).
+STRAY_GAP = 0.2    # x the largest part's box diagonal: boxes this far apart are not connected
+STRAY_AREA = 0.02  # the detached parts together hold at most this share of the surface area
+
+
+def _object_geometry(obj, parent_rot, parent_loc):
+    """World vertices and polygon area of one object's own geometry, and the transform its
+    kids inherit (AC3D: rot then loc, relative to the parent)."""
+    local, area, polygon = [], 0.0, True
+    own_rot, own_loc = [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]], [0.0, 0.0, 0.0]
+    lines, i = obj.lines, 1
+    while i < len(lines):
+        tok = lines[i].split()
+        key = tok[0] if tok else ""
+        if key == "loc":
+            own_loc = [float(t) for t in tok[1:4]]
+        elif key == "rot":
+            v = [float(t) for t in tok[1:10]]
+            own_rot = [v[0:3], v[3:6], v[6:9]]
+        elif key == "numvert":
+            n = int(tok[1])
+            local = [[float(t) for t in lines[i + 1 + k].split()[:3]] for k in range(n)]
+            i += n
+        elif key == "SURF":
+            polygon = (int(tok[1], 0) & 0xF) == 0  # 1, 2: closed / open lines, no area
+        elif key == "refs":
+            n = int(tok[1])
+            idx = [int(lines[i + 1 + k].split()[0]) for k in range(n)]
+            if polygon and n >= 3:
+                verts_in = [local[j] for j in idx if 0 <= j < len(local)]
+                area += _polygon_area(verts_in)
+            i += n
+        i += 1
+    # world = parent (rot, loc) applied to own (rot, loc): x_w = R_p (R_o x + l_o) + l_p
+    rot = [[sum(parent_rot[r][k] * own_rot[k][c] for k in range(3)) for c in range(3)] for r in range(3)]
+    loc = [sum(parent_rot[r][k] * own_loc[k] for k in range(3)) + parent_loc[r] for r in range(3)]
+    verts = [[sum(rot[r][k] * v[k] for k in range(3)) + loc[r] for r in range(3)] for v in local]
+    return verts, area, rot, loc  # the area in the object's own frame (AC3D rot: a rotation)
+
+
+def _polygon_area(pts):
+    """Area of a planar polygon (fan triangulation; exact for convex, close for the rest)."""
+    a = [0.0, 0.0, 0.0]
+    for k in range(1, len(pts) - 1):
+        u = [pts[k][d] - pts[0][d] for d in range(3)]
+        v = [pts[k + 1][d] - pts[0][d] for d in range(3)]
+        a = [a[0] + u[1] * v[2] - u[2] * v[1], a[1] + u[2] * v[0] - u[0] * v[2], a[2] + u[0] * v[1] - u[1] * v[0]]
+    return 0.5 * (a[0] ** 2 + a[1] ** 2 + a[2] ** 2) ** 0.5
+
+
+def stray_objects(ac, gap=STRAY_GAP, max_area=STRAY_AREA):
+    """Objects of `ac` (an AcFile) detached from the model's main body: their boxes are more
+    than gap x the largest part's box diagonal from the body's, and all detached parts
+    together hold at most max_area of the surface area (a model of several large parts, e.g.
+    a train of cars, keeps them all). Returns the stray AcObjects, outermost first (a parent
+    is stray when it and all its kids are)."""
+    parts = []  # (object, box lo, box hi, area)
+
+    def walk(obj, rot, loc):
+        verts, area, r2, l2 = _object_geometry(obj, rot, loc)
+        if verts and area > 0.0:
+            lo = [min(v[d] for v in verts) for d in range(3)]
+            hi = [max(v[d] for v in verts) for d in range(3)]
+            parts.append((obj, lo, hi, area))
+        for k in obj.kids:
+            walk(k, r2, l2)
+
+    eye = [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]
+    for o in ac.objects:
+        walk(o, eye, [0.0, 0.0, 0.0])
+    if len(parts) < 2:
+        return []
+    biggest = max(parts, key=lambda p: p[3])
+    tol = gap * sum((biggest[2][d] - biggest[1][d]) ** 2 for d in range(3)) ** 0.5
+    parent = list(range(len(parts)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i in range(len(parts)):
+        for j in range(i + 1, len(parts)):
+            sep = max(max(parts[i][1][d] - parts[j][2][d], parts[j][1][d] - parts[i][2][d]) for d in range(3))
+            if sep <= tol:
+                parent[find(i)] = find(j)
+    area_of = {}
+    for i, p in enumerate(parts):
+        area_of[find(i)] = area_of.get(find(i), 0.0) + p[3]
+    body = max(area_of, key=area_of.get)
+    total = sum(area_of.values())
+    stray = {id(p[0]) for i, p in enumerate(parts) if find(i) != body}
+    if not stray or total - area_of[body] > max_area * total:
+        return []
+    in_body = {id(p[0]) for i, p in enumerate(parts) if find(i) == body}
+    out = []
+
+    def collect(obj):
+        def has_body(o):
+            return id(o) in in_body or any(has_body(k) for k in o.kids)
+
+        for k in obj.kids:
+            if not has_body(k) and (id(k) in stray or any(id(x) in stray for x in _all(k))):
+                out.append(k)
+            else:
+                collect(k)
+
+    for o in ac.objects:
+        collect(o)
+    return out
+
+
+def _all(obj):
+    yield obj
+    for k in obj.kids:
+        yield from _all(k)
 
 
 def count_objects(text):
@@ -315,7 +443,8 @@ def _q(s):
 def write_manifest(path, entries, patterns):
     with open(path, "w") as f:
         f.write("# generated by fetch_flightgear.py: AC3D meshes from the Debian FlightGear data packages\n")
-        f.write("# AC3D convention: Y up, metres. Cleaned copies have the drop_objects removed already.\n")
+        f.write("# AC3D convention: Y up, metres. Cleaned copies have the drop_objects removed already,\n")
+        f.write("# and stray parts (far from the rest, a sliver of the surface: stray_objects()).\n")
         f.write("drop_objects:\n")
         for p in patterns:
             f.write("  - %s\n" % _q(p))
@@ -342,6 +471,9 @@ def main(argv=None):
     ap.add_argument("--force", action="store_true", help="rewrite files even when up to date")
     ap.add_argument("--no-clean", dest="clean", action="store_false",
                     help="copy the .ac files verbatim instead of removing helper objects")
+    ap.add_argument("--keep-strays", dest="strays", action="store_false",
+                    help="clean named helpers only, keep stray parts (the copies results before "
+                         "2026-12-21 were measured on)")
     ap.add_argument("--install", action="store_true",
                     help="apt-get install -y the FlightGear data packages when missing")
     ap.add_argument("--classes", default="", help="only these classes (comma separated)")
@@ -384,7 +516,7 @@ def main(argv=None):
         names, warns = [], []
         try:
             if a.clean:
-                new, kept, dropped, names = clean_ac(text, warnings=warns)
+                new, kept, dropped, names = clean_ac(text, warnings=warns, strays=a.strays)
             else:
                 new, kept, dropped = text, count_objects(text), 0
         except (AcParseError, ValueError) as e:

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Unit tests for generate_objects.py (and its procedural/ package) and the AC3D cleaner of
-fetch_flightgear.py.
+"""Unit tests for generate_objects.py (and its procedural/ package); fetch_flightgear.py's
+are in test_fetch_flightgear.py.
 
 Run:  /usr/bin/python3 -m unittest discover -s test       (from the package directory)
       /usr/bin/python3 test/test_generate_objects.py [--xml RESULT.xml]
@@ -10,7 +10,6 @@ non-zero on failure.
 
 import io
 import os
-import re
 import sys
 import tempfile
 import unittest
@@ -20,7 +19,6 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 
-import fetch_flightgear as ff  # noqa: E402
 import generate_objects as go  # noqa: E402
 from procedural import surfaces  # noqa: E402
 
@@ -309,134 +307,6 @@ class TestSurfaces(unittest.TestCase):
         self.assertTrue(np.all(np.diff(lab) >= 0))  # numbered in part order
         F2 = np.vstack([F, F[:1]])  # one triangle twice: non-manifold
         self.assertTrue(any("more than once" in e for e in go.check_mesh(V, F2)))
-
-
-AC_SAMPLE = """AC3Db
-MATERIAL "m" rgb 1 1 1  amb 1 1 1  emis 0 0 0  spec 0 0 0  shi 10  trans 0
-OBJECT world
-kids 3
-OBJECT poly
-name "fuselage"
-data 9
-kids 3 ok
-numvert 3
-0 0 0
-1 0 0
-0 1 0
-numsurf 1
-SURF 0x10
-mat 0
-refs 3
-0 0 0
-1 1 0
-2 0 1
-kids 1
-OBJECT poly
-name "Wake"
-numvert 3
-0 0 0
-1 0 0
-0 0 1
-numsurf 0
-kids 0
-OBJECT group
-name "PropellerAssembly"
-kids 1
-OBJECT poly
-name "blade"
-numvert 0
-numsurf 0
-kids 0
-OBJECT poly
-name "FlightDeck"
-numvert 0
-numsurf 0
-kids 0
-"""
-
-
-class TestAc3dCleaner(unittest.TestCase):
-    def test_roundtrip(self):
-        self.assertEqual(ff.parse_ac(AC_SAMPLE).text(), AC_SAMPLE)
-        self.assertEqual(ff.count_objects(AC_SAMPLE), 6)
-
-    def test_remove_named_object(self):
-        new, kept, dropped, names = ff.clean_ac(AC_SAMPLE)
-        self.assertEqual(sorted(names), ["PropellerAssembly", "Wake"])
-        self.assertEqual(dropped, 3)  # Wake + PropellerAssembly + its kid
-        self.assertEqual(kept, 3)     # world, fuselage, FlightDeck (kept by KEEP_OBJECTS)
-        self.assertNotIn('"Wake"', new)
-        self.assertNotIn('"blade"', new)
-        self.assertIn('"FlightDeck"', new)
-        lines = new.splitlines()
-        # world lost PropellerAssembly -> kids 2; fuselage lost Wake -> kids 0
-        self.assertEqual(lines[lines.index("OBJECT world") + 1], "kids 2")
-        i = lines.index('name "fuselage"')
-        kids = [ln for ln in lines[i:] if re.match(r"kids \d+$", ln)]
-        self.assertEqual(kids[0], "kids 0")
-        self.assertIn("kids 3 ok", new)  # data block untouched
-        again = ff.parse_ac(new)
-        self.assertEqual(ff.count_objects(new), 3)
-        self.assertEqual(again.text(), new)
-
-    def test_custom_patterns(self):
-        new, kept, dropped, names = ff.clean_ac(AC_SAMPLE, patterns=["blade"])
-        self.assertEqual(names, ["blade"])
-        self.assertEqual((kept, dropped), (5, 1))
-        lines = new.splitlines()
-        i = lines.index('name "PropellerAssembly"')
-        self.assertEqual(lines[i + 1], "kids 0")
-
-    def test_truncated_kids_tolerated(self):
-        text = AC_SAMPLE.replace("OBJECT world\nkids 3", "OBJECT world\nkids 5")
-        warns = []
-        new, kept, dropped, _ = ff.clean_ac(text, warnings=warns)
-        self.assertEqual(len(warns), 1)
-        self.assertIn("OBJECT world\nkids 2\n", new)
-
-    def test_not_ac3d(self):
-        with self.assertRaises(ff.AcParseError):
-            ff.parse_ac("OBJECT world\nkids 0\n")
-
-    def test_missing_packages_exit_nonzero(self):
-        with tempfile.TemporaryDirectory() as d:
-            err = io.StringIO()
-            old = sys.stderr
-            sys.stderr = err
-            try:
-                rc = ff.main(["--root", d, "--out", os.path.join(d, "out")])
-            finally:
-                sys.stderr = old
-            self.assertNotEqual(rc, 0)
-            self.assertIn("apt-get install flightgear-data-ai flightgear-data-models", err.getvalue())
-
-    def test_fetch_from_fake_root(self):
-        with tempfile.TemporaryDirectory() as d:
-            for sub in ("AI", "Models"):
-                os.makedirs(os.path.join(d, ff.FG, sub))
-            ident, cls, pkg, rel = ff.TABLE[0]
-            os.makedirs(os.path.dirname(os.path.join(d, rel)))
-            with open(os.path.join(d, rel), "w") as f:
-                f.write(AC_SAMPLE)
-            out = os.path.join(d, "out")
-            old = sys.stdout, sys.stderr
-            sys.stdout = sys.stderr = io.StringIO()
-            try:
-                rc = ff.main(["--root", d, "--out", out])
-                rc2 = ff.main(["--root", d, "--out", out])
-                log = sys.stdout.getvalue()
-            finally:
-                sys.stdout, sys.stderr = old
-            self.assertEqual((rc, rc2), (0, 0))
-            self.assertIn("up to date", log)
-            with open(os.path.join(out, cls, ident + ".ac")) as f:
-                self.assertNotIn("Wake", f.read())
-            with open(os.path.join(out, "manifest.yaml")) as f:
-                man = f.read()
-            self.assertIn("id: " + ident, man)
-            self.assertIn("up_axis: y", man)
-            self.assertIn("GPL-2+ (FlightGear data, Debian package %s)" % pkg, man)
-            self.assertTrue(os.path.exists(os.path.join(out, ".gitignore")))
 
 
 if __name__ == "__main__":
