@@ -36,43 +36,43 @@ objects_resolved:
   - id: fg_airplane_a320
     class: airplane
     source: flightgear
-    mesh: /work/main/data/flightgear/airplane/fg_airplane_a320.ac
+    mesh: /tmp/cc13/data/flightgear/airplane/fg_airplane_a320.ac
     up_axis: y
     size: 60
     scale: 1
   - id: fg_airplane_b744
     class: airplane
     source: flightgear
-    mesh: /work/main/data/flightgear/airplane/fg_airplane_b744.ac
+    mesh: /tmp/cc13/data/flightgear/airplane/fg_airplane_b744.ac
     up_axis: y
     size: 60
     scale: 1
   - id: fg_watercraft_trawler
     class: watercraft
     source: flightgear
-    mesh: /work/main/data/flightgear/watercraft/fg_watercraft_trawler.ac
+    mesh: /tmp/cc13/data/flightgear/watercraft/fg_watercraft_trawler.ac
     up_axis: y
     size: 150
     scale: 1
   - id: fg_watercraft_freighter
     class: watercraft
     source: flightgear
-    mesh: /work/main/data/flightgear/watercraft/fg_watercraft_freighter.ac
+    mesh: /tmp/cc13/data/flightgear/watercraft/fg_watercraft_freighter.ac
     up_axis: y
     size: 150
     scale: 1
   - id: tower_000
     class: tower
     source: procedural
-    mesh: /work/main/data/procedural/tower_000.obj
+    mesh: /tmp/cc13/data/procedural/tower_000.obj
     up_axis: z
     size: 40
     scale: 1
   - id: tower_001
     class: tower
     source: procedural
-    mesh: /work/main/data/procedural/tower_001.obj
+    mesh: /tmp/cc13/data/procedural/tower_001.obj
     up_axis: z
     size: 40
     scale: 1
-commit: 1f767c11446b
+commit: a24f2b54ecf8
