@@ -36,7 +36,7 @@ planner:
     # at 1% 0.903 against 0.874 for frontier's pitched view sphere at 2 robots, no more distance;
     # results/benchmark_view_spaces: 0.938 against 0.911 for the paper's rings). Profile paper:
     # the paper's yaw-only rings.
-    type: pitched_cap     # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff (candidate_views.h)
+    type: pitched_cap     # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour (candidate_views.h)
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
     cap_height_of_d_max: 0.6  # the cap ring this x d_max above the predicted top, radius 0.6 d_max

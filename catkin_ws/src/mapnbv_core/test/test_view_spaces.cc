@@ -173,7 +173,7 @@ TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {
   EXPECT_TRUE(std::any_of(pitched.begin(), pitched.end(), [](const CandidateView& v) { return v.pitch > 0.05; }));
   EXPECT_THROW(generateCandidateViews(surface, spaceOf("pitched-cap")), InputError);
   const auto types = viewSpaceTypes();
-  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap", "standoff"})
+  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap", "standoff", "standoff_contour"})
     EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
 }
 
@@ -305,4 +305,55 @@ TEST(ViewSpaces, StandoffViewsTileALongLowHullAndFollowTheTeam) {
   const TriangleMesh car = test::box({-2, -1, 0}, {2, 1, 1.5});
   for (const auto& v : generateCandidateViews(sampleSurface(car, 2000, 14), c))
     if (v.pitch < 1.5) EXPECT_LT(footprintDistance(v.position, Eigen::Vector3d(-2, -1, 0), Eigen::Vector3d(2, 1, 1.5)), 2.0);
+}
+
+// A 60 m hull under a 60 m wide, thin boom (the trawler's rigging), with a 25 m camera:
+// `standoff` puts its ring on an ellipse 12.5 m outside the extents, 38 m from the hull's sides
+// amidships; `standoff_contour` stands each view 12.5 m from the nearest surface of its band.
+TEST(ViewSpaces, StandoffContourViewsStandOffTheSurfaceNotTheExtents) {
+  const Eigen::Vector3f boxes[2][2] = {{{-30, -4, 0}, {30, 4, 6}}, {{-1, -30, 5}, {1, 30, 6}}};
+  TriangleMesh ship = test::box(boxes[0][0], boxes[0][1]);
+  ship.append(test::box(boxes[1][0], boxes[1][1]));
+  RayCaster rc;
+  rc.addMesh(ship, Label::kTarget);
+  rc.commit();
+  PointCloud sides;  // the hull's long sides away from the boom, just outside them
+  for (const auto& p : sampleSurface(ship, 20000, 31))
+    if (std::abs(std::abs(p.y()) - 4.0f) < 1e-3f && std::abs(p.x()) > 4.0f && p.z() < 5.0f)
+      sides.push_back(p + Eigen::Vector3f(0, p.y() > 0 ? 0.05f : -0.05f, 0));
+  ASSERT_GT(sides.size(), 500u);
+  const PointCloud surface = sampleSurface(ship, 6000, 32);
+  NbvPlannerConfig pc;
+  pc.camera.max_range = 25.0;
+  const NbvPlanner planner(pc);
+  const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, M_PI / 2, 0.2, 25.0);
+  CandidateViewConfig ellipse = spaceOf("standoff"), contour = spaceOf("standoff_contour");
+  ellipse.forCamera(pc.camera);
+  contour.forCamera(pc.camera);
+  const auto e_views = generateCandidateViews(surface, ellipse), c_views = generateCandidateViews(surface, contour);
+  std::vector<CandidateView> e_ring, c_ring;  // the top views are alike
+  for (const auto& v : e_views)
+    if (v.pitch < 1.5) e_ring.push_back(v);
+  for (const auto& v : c_views)
+    if (v.pitch < 1.5) c_ring.push_back(v);
+  ASSERT_GE(c_ring.size(), 8u);
+  const double s = 12.5;
+  for (const auto& v : c_ring) {
+    EXPECT_NEAR(v.pitch, 0.0, 1e-9);
+    double nearest = 1e9;  // horizontal distance to the surface of the view's band (one band: 6 m high)
+    for (const auto& p : surface) nearest = std::min(nearest, (p.head<2>().cast<double>() - v.position.head<2>()).norm());
+    EXPECT_NEAR(nearest, s, s / 4.0) << v.position.transpose();
+  }
+  const double seen_ellipse = fractionSeen(rc, cam, planner, e_ring, sides);
+  const double seen_contour = fractionSeen(rc, cam, planner, c_ring, sides);
+  // (The ellipse's views off the hull's ends see the sides obliquely: about half of them.)
+  EXPECT_GT(seen_contour, seen_ellipse + 0.2) << "ellipse " << seen_ellipse << ", contour " << seen_contour;
+  // Deterministic, and a large team gets more ring views.
+  const auto again = generateCandidateViews(surface, contour);
+  ASSERT_EQ(again.size(), c_views.size());
+  for (std::size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].position, c_views[i].position);
+  contour.team_size = 32;
+  int ring32 = 0;
+  for (const auto& v : generateCandidateViews(surface, contour)) ring32 += v.pitch > 1.5 ? 0 : 1;
+  EXPECT_GE(ring32, 3 * 32);
 }

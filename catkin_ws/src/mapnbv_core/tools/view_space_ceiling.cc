@@ -8,7 +8,8 @@
 // View spaces: the candidate view spaces by `candidates.type` (candidate_views.h), and the
 // frontier baseline's view spheres: `frontier_sphere` (its defaults: yaw-only rings at -15, 0 and
 // 15 degrees) and `frontier_sphere_pitched` (pitched to the centre, rings at -15, 0, 15, 45 and
-// 70 degrees, as config/benchmark_view_spaces.yaml).
+// 70 degrees, as config/benchmark_view_spaces.yaml). Views and renders use the scene's camera
+// (range, field of view, pitch) and its obstacles occlude.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
         vc.type = type;
         vc.ground_height = sc.scene.ground_plane.height;
         vc.min_height = sc.scene.ground_plane.enabled ? 0.5 : -1e9;
+        vc.forCamera(sc.camera);  // the standoff tiling's range and footprint are the scene camera's
         views = generateCandidateViews(gt, vc);
       }
       std::vector<std::vector<int>> sets;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include <Eigen/Eigenvalues>
@@ -76,6 +77,7 @@ struct ObjectFrame {
   Eigen::Vector2d axis_major = Eigen::Vector2d::UnitX(), axis_minor = Eigen::Vector2d::UnitY();
   double half_major = 0.0, half_minor = 0.0;  // footprint half-extents along the axes
   Eigen::Vector2d footprint_centre = Eigen::Vector2d::Zero();
+  const PointCloud* points = nullptr;  // the predicted cloud the frame is of
 };
 
 // The (1 - q)- and q-quantiles of v (q = 1: minimum and maximum); v is reordered.
@@ -119,6 +121,7 @@ ObjectFrame objectFrame(const PointCloud& predicted, double q) {
   f.footprint_centre = f.centre.head<2>() + f.axis_major * 0.5 * (lo[0] + hi[0]) + f.axis_minor * 0.5 * (lo[1] + hi[1]);
   f.half_major = 0.5 * (hi[0] - lo[0]);
   f.half_minor = 0.5 * (hi[1] - lo[1]);
+  f.points = &predicted;
   return f;
 }
 
@@ -265,6 +268,15 @@ class StandoffViewSpace : public ViewSpace {
  public:
   using ViewSpace::ViewSpace;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    return tiled(f, [&](double s, double, int n, int, double z, double) { return ellipseRing(f, s, n, z, z); });
+  }
+
+ protected:
+  // ring(s, across, n, min_n, z, half_band): the level views of the band of height z +-
+  // half_band, `across` apart along the ring: n on the footprint's ellipse, at least min_n
+  // (the team's share).
+  template <typename Ring>
+  std::vector<CandidateView> tiled(const ObjectFrame& f, Ring ring) const {
     const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
     const double keep = 1.0 - c_.overlap;
     // Image footprint at distance s: across (horizontal field of view) and up (vertical).
@@ -278,7 +290,7 @@ class StandoffViewSpace : public ViewSpace {
     std::vector<CandidateView> views;
     for (int i = 0; i < rings; ++i) {
       const double z = f.zmin + height * (i + 0.5) / rings;
-      const auto r = ellipseRing(f, s, n, z, z);  // level views, each covering its band
+      const auto r = ring(s, across, n, perRing(rings), z, 0.5 * height / rings);  // level views, each covering its band
       views.insert(views.end(), r.begin(), r.end());
     }
     // Straight down from s above the top, tiled over the footprint (the image's height runs
@@ -299,6 +311,98 @@ class StandoffViewSpace : public ViewSpace {
   }
 };
 
+// As `standoff`, but each band's views stand on its contour at distance s (horizontally) from
+// the band's nearest predicted point, not on an ellipse s outside the whole footprint's
+// extents: a fuselage between wings and tail, or a hull under rigging 30 m wider, is then seen
+// from s, where the ellipse can put it beyond a short camera's range
+// (results/benchmark_hard/ANALYSIS.md: view-space ceilings). Each view faces its nearest point.
+class StandoffContourViewSpace : public StandoffViewSpace {
+ public:
+  using StandoffViewSpace::StandoffViewSpace;
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    return tiled(f, [&](double s, double across, int n, int min_n, double z, double half_band) {
+      auto views = contourRing(f, s, across, min_n, z, half_band);
+      return views.empty() ? ellipseRing(f, s, n, z, z) : views;  // a band without points
+    });
+  }
+
+ private:
+  std::vector<CandidateView> contourRing(const ObjectFrame& f, double s, double across, int min_n, double z,
+                                         double half_band) const {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& p : *f.points)
+      if (std::abs(p.z() - z) <= half_band) pts.push_back(p.head<2>().cast<double>());
+    if (pts.empty()) return {};
+    // A grid of cell s / 4, finer while the contour holds too few cells for min_n views.
+    std::vector<CandidateView> views;
+    for (double cell = s / 4.0; views.size() < static_cast<std::size_t>(min_n) && cell >= s / 32.0; cell *= 0.5)
+      views = contourRing(pts, s, across, min_n, z, cell, f.footprint_centre);
+    return views;
+  }
+  std::vector<CandidateView> contourRing(const std::vector<Eigen::Vector2d>& pts, double s, double across, int min_n,
+                                         double z, double cell, const Eigen::Vector2d& centre) const {
+    // Distance to the nearest band point on the grid, points bucketed by cell.
+    Eigen::Vector2d lo = pts[0], hi = pts[0];
+    for (const auto& q : pts) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    lo.array() -= s + 2.0 * cell;
+    hi.array() += s + 2.0 * cell;
+    const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)), ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell));
+    std::vector<std::vector<int>> bucket(static_cast<std::size_t>(nx) * ny);
+    auto cellOf = [&](const Eigen::Vector2d& q) {
+      return std::make_pair(std::clamp(static_cast<int>((q.x() - lo.x()) / cell), 0, nx - 1),
+                            std::clamp(static_cast<int>((q.y() - lo.y()) / cell), 0, ny - 1));
+    };
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+      const auto [cx, cy] = cellOf(pts[i]);
+      bucket[static_cast<std::size_t>(cy) * nx + cx].push_back(i);
+    }
+    const int reach = static_cast<int>(std::ceil((s + cell) / cell));
+    struct Spot {
+      Eigen::Vector2d xy;
+      int nearest;
+      double angle;
+    };
+    std::vector<Spot> contour;
+    for (int cy = 0; cy < ny; ++cy)
+      for (int cx = 0; cx < nx; ++cx) {
+        const Eigen::Vector2d c(lo.x() + (cx + 0.5) * cell, lo.y() + (cy + 0.5) * cell);
+        double best = std::numeric_limits<double>::infinity();
+        int nearest = -1;
+        for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y)
+          for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x)
+            for (int i : bucket[static_cast<std::size_t>(y) * nx + x]) {
+              const double d = (pts[i] - c).norm();
+              if (d < best) best = d, nearest = i;
+            }
+        if (nearest >= 0 && std::abs(best - s) <= 0.5 * cell) {
+          const Eigen::Vector2d r = c - centre;
+          contour.push_back({c, nearest, std::atan2(r.y(), r.x())});
+        }
+      }
+    if (contour.empty()) return {};
+    // Spots `spacing` apart, walking round the footprint's centre (deterministic); a large
+    // team gets them closer.
+    std::sort(contour.begin(), contour.end(), [](const Spot& a, const Spot& b) { return a.angle < b.angle; });
+    std::vector<const Spot*> taken;
+    for (double spacing = across; spacing >= 0.5 * cell; spacing *= 0.8) {
+      taken.clear();
+      for (const auto& spot : contour)
+        if (std::none_of(taken.begin(), taken.end(), [&](const Spot* t) { return (t->xy - spot.xy).norm() < spacing; }))
+          taken.push_back(&spot);
+      if (static_cast<int>(taken.size()) >= min_n) break;
+    }
+    std::vector<CandidateView> views;
+    for (const Spot* spot : taken) {
+      CandidateView v;
+      v.position = Eigen::Vector3d(spot->xy.x(), spot->xy.y(), z);
+      const Eigen::Vector2d dir = pts[spot->nearest] - spot->xy;
+      v.yaw = std::atan2(dir.y(), dir.x());
+      views.push_back(v);
+    }
+    return views;
+  }
+};
+
 }  // namespace
 
 MAPNBV_REGISTER(ViewSpace, PaperViewSpace, "paper");
@@ -306,6 +410,7 @@ MAPNBV_REGISTER(ViewSpace, PitchedViewSpace, "pitched");
 MAPNBV_REGISTER(ViewSpace, PitchedCapViewSpace, "pitched_cap");
 MAPNBV_REGISTER(ViewSpace, EllipseCapViewSpace, "ellipse_cap");
 MAPNBV_REGISTER(ViewSpace, StandoffViewSpace, "standoff");
+MAPNBV_REGISTER(ViewSpace, StandoffContourViewSpace, "standoff_contour");
 
 std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
 

@@ -17,6 +17,11 @@
 //                needs, and straight-down views tiled over the top; a 250 m tower or a 300 m ship
 //                is then seen from within range, where the paper's rings (1.2-1.5 d_max out) see
 //                nothing of it
+//   standoff_contour  as standoff, but each band's views stand at the stand-off from the band's
+//                nearest predicted point (its contour at that distance), not on an ellipse
+//                around the whole footprint's extents: a fuselage between wings and tail, or a
+//                hull under wide rigging, is seen from the stand-off; each view faces its
+//                nearest point
 // Views below the ground (ground_height + min_height) or closer than safety_distance to a
 // predicted point are discarded (both off in the paper's setup), and so are views inside an
 // obstacle: within obstacle_clearance of an occupied cell of the scene OctoMap, when one is given
@@ -44,7 +49,7 @@ struct CandidateRing {
 };
 
 struct CandidateViewConfig {
-  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap | standoff
+  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour
   std::vector<CandidateRing> rings = {{0.0, 1.5}, {0.25, 1.2}, {-0.25, 1.2}};
   double step_deg = 30.0;
   // Cap (pitched_cap, ellipse_cap): a ring cap_height_of_d_max * d_max above the object's top
