@@ -142,9 +142,11 @@ class ViewSpace {
   int steps(double step_deg) const { return std::max(1, static_cast<int>(std::lround(360.0 / step_deg))); }
   // Views per ring: the configured azimuth step, refined so that `num_rings` rings hold at
   // least min_views_per_robot views per team member (a large team still has views to spread).
-  int perRing(int num_rings) const {
+  int perRing(int num_rings) const { return std::max(steps(c_.step_deg), teamShare(num_rings)); }
+  // min_views_per_robot x team_size views over `num_rings` rings: each ring's share.
+  int teamShare(int num_rings) const {
     const long wanted = static_cast<long>(c_.min_views_per_robot) * std::max(1, c_.team_size);
-    return static_cast<int>(std::max<long>(steps(c_.step_deg), (wanted + num_rings - 1) / std::max(1, num_rings)));
+    return static_cast<int>((wanted + num_rings - 1) / std::max(1, num_rings));
   }
   // The paper's circles; `pitched`: each view looks at the centre.
   std::vector<CandidateView> rings(const ObjectFrame& f, bool pitched) const {
@@ -273,8 +275,8 @@ class StandoffViewSpace : public ViewSpace {
 
  protected:
   // ring(s, across, n, min_n, z, half_band): the level views of the band of height z +-
-  // half_band, `across` apart along the ring: n on the footprint's ellipse, at least min_n
-  // (the team's share).
+  // half_band, `across` apart along the ring: n on the footprint's ellipse; at least min_n, the
+  // team's share of the views (no azimuth step: a contour is tiled by the image's width).
   template <typename Ring>
   std::vector<CandidateView> tiled(const ObjectFrame& f, Ring ring) const {
     const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
@@ -290,7 +292,7 @@ class StandoffViewSpace : public ViewSpace {
     std::vector<CandidateView> views;
     for (int i = 0; i < rings; ++i) {
       const double z = f.zmin + height * (i + 0.5) / rings;
-      const auto r = ring(s, across, n, perRing(rings), z, 0.5 * height / rings);  // level views, each covering its band
+      const auto r = ring(s, across, n, teamShare(rings), z, 0.5 * height / rings);  // level views, each covering its band
       views.insert(views.end(), r.begin(), r.end());
     }
     // Straight down from s above the top, tiled over the footprint (the image's height runs
