@@ -28,6 +28,10 @@ strategies:
     name: map_nbv_standoff
     profile: large_objects
   - type: map_nbv
+    name: map_nbv_contour
+    profile: large_objects
+    view_space: {type: standoff_contour, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3, extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
+  - type: map_nbv
   - type: frontier
   - type: random
 team_sizes: [4, 8]
@@ -75,4 +79,4 @@ objects_resolved:
     up_axis: z
     size: 40
     scale: 1
-commit: a24f2b54ecf8
+commit: d4329b74689a
