@@ -356,4 +356,6 @@ TEST(ViewSpaces, StandoffContourViewsStandOffTheSurfaceNotTheExtents) {
   int ring32 = 0;
   for (const auto& v : generateCandidateViews(surface, contour)) ring32 += v.pitch > 1.5 ? 0 : 1;
   EXPECT_GE(ring32, 3 * 32);
+  // A robot that has seen one voxel: d_max and the stand-off are 0, no contour: views anyway.
+  EXPECT_FALSE(generateCandidateViews(PointCloud{Eigen::Vector3f(1, 2, 3)}, contour).empty());
 }

@@ -331,6 +331,7 @@ class StandoffContourViewSpace : public StandoffViewSpace {
  private:
   std::vector<CandidateView> contourRing(const ObjectFrame& f, double s, double across, int min_n, double z,
                                          double half_band) const {
+    if (!(s > 1e-6)) return {};  // all points in one place (d_max 0): no contour, the ellipse's views
     std::vector<Eigen::Vector2d> pts;
     for (const auto& p : *f.points)
       if (std::abs(p.z() - z) <= half_band) pts.push_back(p.head<2>().cast<double>());
