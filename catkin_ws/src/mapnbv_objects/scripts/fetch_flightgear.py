@@ -381,11 +381,9 @@ def stray_objects(ac, gap=STRAY_GAP, max_area=STRAY_AREA):
     out = []
 
     def collect(obj):
-        def has_body(o):
-            return id(o) in in_body or any(has_body(k) for k in o.kids)
-
         for k in obj.kids:
-            if not has_body(k) and (id(k) in stray or any(id(x) in stray for x in _all(k))):
+            ids = [id(x) for x in _all(k)]  # k and everything under it
+            if not any(i in in_body for i in ids) and any(i in stray for i in ids):
                 out.append(k)
             else:
                 collect(k)
