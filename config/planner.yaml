@@ -29,6 +29,8 @@ planner:
   min_gain_ratio: 0.0     # x predicted surface voxels: a view that would see less new surface is not worth a
                           # flight: hold (the novelty stop follows); 0: any gain (paper)
   refute_unseen: false    # predicted voxels a view taken was to see and did not are dropped (nbv_planner.h)
+  continuation_of_height: 1.0  # past an observed top/bottom the images cut off, the object goes on this x the
+                          # observed height (planning/continuation.h; 0: off, profile paper)
   candidates:
     # pitched_cap: the paper's three rings pitched to face the predicted centre, plus a cap (a ring
     # above the object looking down, and one view straight above), which sees roofs and decks the

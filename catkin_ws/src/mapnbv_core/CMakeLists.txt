@@ -42,6 +42,7 @@ set(CORE_SOURCES
   src/mapping/point_cloud_io.cc
   src/mapping/observation_fusion.cc
   src/planning/candidate_views.cc
+  src/planning/continuation.cc
   src/planning/communication_graph.cc
   src/planning/subgraph_membership.cc
   src/planning/visibility.cc
@@ -113,7 +114,7 @@ target_compile_definitions(mapnbv_benchmark_planning PRIVATE
 set(CORE_TESTS test_camera_model test_ray_caster test_voxel_cloud test_metrics test_scene_occupancy
   test_config test_mesh_io test_simulator test_planning test_completion test_network_predictor test_mission_runner
   test_view_assignment test_frontier test_view_spaces test_partial_views test_team_auth test_communication
-  test_visibility)
+  test_visibility test_continuation)
 if(catkin_FOUND)
   if(CATKIN_ENABLE_TESTING)
     foreach(t ${CORE_TESTS})

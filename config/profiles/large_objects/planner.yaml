@@ -11,6 +11,7 @@
 tau: 0.99
 max_iterations: 24
 planner:
+  continuation_of_height: 0.0  # not measured on these objects yet (their views stand within range anyway)
   candidates:
     type: standoff
     standoff_of_d_max: 0.6    # small objects: as ellipse_cap

@@ -9,6 +9,7 @@ planner:
   fallback: none
   min_gain_ratio: 0.0
   refute_unseen: false
+  continuation_of_height: 0.0   # the rings around the prediction as it is
   candidates:
     type: paper
     step_deg: 30.0

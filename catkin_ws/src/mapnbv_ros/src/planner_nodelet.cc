@@ -100,6 +100,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         p.checkPositive("voxel_size_ratio", voxel_size_ratio);
       }
       config_ = mapnbv::NbvPlannerConfig::fromConfig(planner);
+      config_.object_size = object_size;  // bounds the object's continuation past a cut-off edge
       mapnbv::ConfigReader vis = p.child("visualization");
       vis.get("enabled", &visualize_);
       double arrow_length = 0.0;  // 0: 0.15 x the object size

@@ -103,6 +103,7 @@ MissionRunner::MissionRunner(const MissionConfig& config)
   sc.planner.voxel_size = voxel_size_;
   sc.predictor.filter.voxel_size = voxel_size_;
   sc.predictor.filter.object_size = sim_.scene().targetSize();
+  sc.planner.object_size = sim_.scene().targetSize();
   sc.planner.visibility.point_spacing = voxel_size_;
   sc.planner.camera = config.sim.camera;
   sc.planner.camera_pitch = config.sim.camera_pitch;

@@ -11,6 +11,7 @@
 
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
+#include "mapnbv/planning/continuation.h"
 
 namespace mapnbv {
 
@@ -54,6 +55,8 @@ void NbvPlannerConfig::readWorthAndFallbackKeys(ConfigReader& r) {
   r.get("fallback_min_gain", &fallback_min_gain);
   r.checkRange("fallback_min_gain", fallback_min_gain, 0.0, 1.0);
   r.get("fallback_after_claims", &fallback_after_claims);
+  r.get("continuation_of_height", &continuation_of_height);
+  r.checkRange("continuation_of_height", continuation_of_height, 0.0, 10.0);
 }
 
 const std::vector<std::string>& NbvPlannerConfig::fallbackTypes() {
@@ -77,6 +80,7 @@ std::string NbvDecision::describe() const {
   }
   s << " (" << candidates.size() << " candidates, " << paths_planned << " paths planned, " << planning_ms << " ms)";
   if (!fallback.empty()) s << "; on the fallback prediction: " << fallback;
+  if (continued_points > 0) s << "; planned with the object going on past a cut-off edge (" << continued_points << " points)";
   return s.str();
 }
 
@@ -254,13 +258,26 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
 }
 
 PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, const PointCloud& observed,
-                                               const PointCloud& predicted, const SceneOccupancy* occupancy,
+                                               const PointCloud& predicted_in, const SceneOccupancy* occupancy,
                                                NbvDecision* claim_free) const {
   const auto t0 = std::chrono::steady_clock::now();
   PreparedDecision p;
   p.pose = current_pose;
   p.observed = observed;
   p.occupancy = occupancy;
+  PointCloud continued;
+  if (occupancy && config_.continuation_of_height > 0.0) {
+    const PointCloud past = cutOffContinuation(
+        observed, predicted_in, *occupancy,
+        ContinuationConfig{config_.continuation_of_height, config_.voxel_size, config_.path.ground_height,
+                           config_.object_size});
+    if (!past.empty()) {
+      continued = predicted_in;
+      continued.insert(continued.end(), past.begin(), past.end());
+      p.continued_points = past.size();
+    }
+  }
+  const PointCloud& predicted = p.continued_points > 0 ? continued : predicted_in;
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
   p.candidates = visibleUnobserved(views, observed, predicted, occupancy,
                                    config_.min_gain_ratio > 0.0 ? &p.surface_voxels : nullptr);
@@ -338,6 +355,7 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
       d = std::move(f);
     }
   }
+  d.continued_points = worth->continued_points;
   // Not worth a flight (min_gain_ratio): hold this round.
   d.min_gain = minGain(prepared);
   if (d.status == NbvDecision::Status::kChosen && d.min_gain > 0 && newSurface(d.chosen(), *worth) < d.min_gain) {

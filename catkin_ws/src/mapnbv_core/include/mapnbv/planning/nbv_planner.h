@@ -77,6 +77,7 @@ struct NbvPlannerConfig {
   CameraConfig camera;
   double camera_pitch = 0.0;   // rad, camera mount (0: the paper's horizontal views)
   double voxel_size = 0.2;     // metres, as the fusion's voxel cloud
+  double object_size = 0.0;    // metres, the object's longest side (callers set it, no YAML key; 0: unknown)
   double lambda = 0.9;         // information gain threshold (authors' code: 0.9)
   std::string distance = "path";  // path (RRT-Connect through the OctoMap) | euclidean
   int threads = 0;             // 0 = OpenMP default
@@ -96,14 +97,19 @@ struct NbvPlannerConfig {
   // hold within one voxel after the capture, are refuted by looking (as known-free space
   // refutes): the caller keeps them (unseenAfterLooking) and passes them to prepare().
   bool refute_unseen = false;
+  // Past an observed top or bottom that the images cut off (space not yet observed beyond it),
+  // the object goes on this x the observed height in the plan: candidate placement and gain
+  // (planning/continuation.h; 0: off, the paper's planner).
+  double continuation_of_height = 0.0;
 
   // Reads keys lambda, distance, voxel_size, camera_pitch_deg, threads,
   // discard_free_space_predictions, fallback, fallback_min_gain, fallback_after_claims, min_gain_ratio,
-  // refute_unseen and the sub-maps
+  // refute_unseen, continuation_of_height and the sub-maps
   // candidates, visibility, path_planner, camera; rejects unknown keys.
   static NbvPlannerConfig fromConfig(ConfigReader& reader);
   static const std::vector<std::string>& fallbackTypes();  // the values `fallback` takes
-  // The worth-a-flight and fallback keys (min_gain_ratio, refute_unseen, fallback*), checked;
+  // The worth-a-flight, fallback and continuation keys (min_gain_ratio, refute_unseen,
+  // fallback*, continuation_of_height), checked;
   // absent keys keep their values. Also read per strategy, for experiments that compare them.
   void readWorthAndFallbackKeys(ConfigReader& reader);
 };
@@ -132,6 +138,7 @@ struct NbvDecision {
   double select_ms = 0.0;   // of planning_ms: after the claims (what a round waits for in ID order)
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
   std::size_t min_gain = 0;  // min_gain_ratio > 0: the new surface worth a flight (voxels)
+  std::size_t continued_points = 0;  // planned on the observation continued past a cut-off edge
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }
   std::string describe() const;
@@ -166,6 +173,7 @@ struct PreparedDecision {
   std::shared_ptr<const PreparedDecision> fallback;
   // Why the decision without claims calls for the fallback (empty: it does not).
   std::string claim_free_fallback;
+  std::size_t continued_points = 0;  // added past a cut-off top or bottom (continuation_of_height)
   double prepare_ms = 0.0;
 };
 

@@ -46,8 +46,8 @@ struct TeamStrategyConfig {
 
   // Strategy-specific keys: type, assignment_time_budget, frontier (sub-map), view_space (a
   // candidates sub-map replacing the planner's: candidate_views.h), visibility (a sub-map
-  // replacing the planner's: visibility.h) and the planner's worth and
-  // fallback keys (NbvPlannerConfig::readWorthAndFallbackKeys, replacing the planner's). The
+  // replacing the planner's: visibility.h) and the planner's worth, fallback and continuation
+  // keys (NbvPlannerConfig::readWorthAndFallbackKeys, replacing the planner's). The
   // planner and predictor come from their own YAML files (read them first); the caller rejects
   // unknown keys.
   void readStrategyKeys(ConfigReader& reader);

@@ -15,7 +15,9 @@ namespace {
 
 class SequentialGreedyStrategy : public TeamStrategy {
  public:
-  explicit SequentialGreedyStrategy(const TeamStrategyConfig& c) : TeamStrategy(c), planner_(c.planner) {}
+  explicit SequentialGreedyStrategy(const TeamStrategyConfig& c) : SequentialGreedyStrategy(c, c.planner) {}
+  SequentialGreedyStrategy(const TeamStrategyConfig& c, const NbvPlannerConfig& planner)
+      : TeamStrategy(c), planner_(planner) {}
 
   // Each robot prepares its decision (prediction aside: candidate views and what each would
   // see) from its own state, as the ROS planners do in parallel on their own computers; then, in
@@ -127,7 +129,7 @@ class CentralizedGreedyStrategy : public SequentialGreedyStrategy {
 // a better completion network could give).
 class OracleStrategy : public SequentialGreedyStrategy {
  public:
-  using SequentialGreedyStrategy::SequentialGreedyStrategy;
+  explicit OracleStrategy(const TeamStrategyConfig& c) : SequentialGreedyStrategy(c, wholeObject(c.planner)) {}
   ObservationSharing sharing() const override { return ObservationSharing::kSubgraph; }
 
  protected:
@@ -137,6 +139,13 @@ class OracleStrategy : public SequentialGreedyStrategy {
     return *in.ground_truth;
   }
   bool predictOncePerGroup() const override { return true; }  // the same for every robot: one copy
+
+ private:
+  // The truth does not go on past anything: no cut-off continuation (planning/continuation.h).
+  static NbvPlannerConfig wholeObject(NbvPlannerConfig c) {
+    c.continuation_of_height = 0.0;
+    return c;
+  }
 };
 
 }  // namespace

@@ -22,7 +22,8 @@ void TeamStrategyConfig::readStrategyKeys(ConfigReader& r) {
     planner.visibility.point_spacing = planner.voxel_size;  // as the planner's own (NbvPlannerConfig)
     v.rejectUnknownKeys();
   }
-  // The planner's worth-a-flight and fallback keys, for experiments that compare them (nbv_planner.h).
+  // The planner's worth-a-flight, fallback and continuation keys, for experiments that compare them
+  // (nbv_planner.h).
   planner.readWorthAndFallbackKeys(r);
   const auto known = TeamStrategy::types();
   r.checkOneOf("type", type, known);
