@@ -27,5 +27,10 @@ objects:
 strategies:
   - type: map_nbv
     profile: large_objects
+  - type: map_nbv                 # the same, each band's views on its contour (benchmark_hard.yaml)
+    name: map_nbv_contour
+    profile: large_objects
+    view_space: {type: standoff_contour, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3,
+                 extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
 team_sizes: [8, 16, 32]
-seeds: [1]
+seeds: [1, 2, 3]

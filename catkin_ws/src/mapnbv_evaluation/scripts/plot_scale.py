@@ -82,8 +82,11 @@ def scale_summary(results_dir):
     for line, r in enumerate(read_csv(runs_path, RUN_COLUMNS), start=2):
         team = int(number(r, "team_size", runs_path, line))
         t = times.get((r["object"], r["strategy"], team, r["seed"]), [])
+        strict = r.get("coverage_strict") or ""  # coverage at 1% of the size (issue 15); older files lack it
         groups[(r["object"], r["strategy"], team)].append({
             "coverage": number(r, "coverage", runs_path, line),
+            "coverage_strict": number(r, "coverage_strict", runs_path, line) if strict else math.nan,
+            "commit": r.get("commit") or "",
             "distance": number(r, "distance_flown_total", runs_path, line),
             "rounds": number(r, "rounds", runs_path, line),
             "round_ms_median": statistics.median(t) if t else math.nan,
@@ -92,8 +95,9 @@ def scale_summary(results_dir):
     out = []
     for (obj, strategy, team), runs in sorted(groups.items()):
         row = {"object": obj, "strategy": strategy, "team_size": team, "seeds": len(runs)}
-        for k in ("coverage", "distance", "rounds", "round_ms_median", "round_ms_max"):
+        for k in ("coverage", "coverage_strict", "distance", "rounds", "round_ms_median", "round_ms_max"):
             row[k] = statistics.fmean(x[k] for x in runs)
+        row["commits"] = sorted({x["commit"] for x in runs if x["commit"]})
         out.append(row)
     return out
 
@@ -102,7 +106,8 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    panels = [("coverage", "coverage at stop"), ("distance", "team distance flown (m)"),
+    strict = any(not math.isnan(r["coverage_strict"]) for r in rows)
+    panels = [("coverage_strict", "coverage at 1% at stop") if strict else ("coverage", "coverage at stop"), ("distance", "team distance flown (m)"),
               ("rounds", "rounds"), ("round_ms_median", "round decision time (ms), median; dashed: max")]
     fig, axes = plt.subplots(1, 4, figsize=(17, 4))
     lines = defaultdict(list)
@@ -133,15 +138,21 @@ def markdown(rows, command):
     lines = ["# Teams and objects that grow", ""]
     if command:
         lines += ["Made by `%s`." % command, ""]
-    lines += ["A round's decision time is its slowest communication subgraph's (the slowest preparation plus "
-              "the selections in ID order); flight time excluded. Means over seeds.", "",
+    commits = sorted({c for r in rows for c in r["commits"]})
+    if commits:
+        lines += ["Commit(s): %s." % ", ".join(commits), ""]
+    lines += ["Coverage counts a ground-truth point within 2% of the object's size (at 1%: within the fusion "
+              "voxel). A round's decision time is its slowest communication subgraph's (the slowest "
+              "preparation plus the selections in ID order); flight time excluded. Means over seeds.", "",
               "![scale](figures/scale.png)", "",
-              "| object | strategy | robots | coverage | team distance (m) | rounds | round ms (median) | round ms (max) |",
-              "|---|---|---:|---:|---:|---:|---:|---:|"]
+              "| object | strategy | robots | seeds | coverage | coverage at 1% | team distance (m) | rounds | "
+              "round ms (median) | round ms (max) |",
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append("| %s | %s | %d | %.3f | %.0f | %.1f | %.0f | %.0f |" % (
-            r["object"], r["strategy"], r["team_size"], r["coverage"], r["distance"], r["rounds"],
-            r["round_ms_median"], r["round_ms_max"]))
+        strict = "-" if math.isnan(r["coverage_strict"]) else "%.3f" % r["coverage_strict"]
+        lines.append("| %s | %s | %d | %d | %.3f | %s | %.0f | %.1f | %.0f | %.0f |" % (
+            r["object"], r["strategy"], r["team_size"], r["seeds"], r["coverage"], strict, r["distance"],
+            r["rounds"], r["round_ms_median"], r["round_ms_max"]))
     return "\n".join(lines) + "\n"
 
 

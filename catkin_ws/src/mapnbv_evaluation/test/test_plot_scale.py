@@ -70,12 +70,26 @@ class PlotScale(unittest.TestCase):
         self.assertEqual(out.returncode, 0, out.stderr)
         with open(os.path.join(self.dir, "SCALE.md")) as f:
             text = f.read()
-        self.assertIn("| ship | map_nbv | 32 | 0.847 | 3200 | 2.0 | 75 | 100 |", text)
+        self.assertIn("| ship | map_nbv | 32 | 2 | 0.847 | - | 3200 | 2.0 | 75 | 100 |", text)
         self.assertIn("mapnbv_evaluate --experiment x", text)
         png = os.path.join(self.dir, "figures", "scale.png")
         with open(png, "rb") as f:
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         self.assertGreater(os.path.getsize(png), 10000)  # four panels drawn, not an empty canvas
+
+    def test_coverage_at_one_percent_and_commits_when_the_runs_have_them(self):
+        rows = []
+        with open(os.path.join(self.dir, "runs.csv"), newline="") as f:
+            for i, r in enumerate(csv.DictReader(f)):
+                rows.append([r[c] for c in RUN_HEADER] + [0.5 + 0.1 * (i % 2), "abc123" if i < 2 else "def456"])
+        write(os.path.join(self.dir, "runs.csv"), RUN_HEADER + ["coverage_strict", "commit"], rows)
+        summary = ps.scale_summary(self.dir)
+        self.assertAlmostEqual(summary[0]["coverage_strict"], 0.55)  # seeds 1 and 2: 0.5 and 0.6
+        self.assertEqual(summary[0]["commits"], ["abc123"])
+        self.assertEqual(summary[1]["commits"], ["def456"])
+        text = ps.markdown(summary, "")
+        self.assertIn("| ship | map_nbv | 8 | 2 | 0.823 | 0.550 | 800 |", text)
+        self.assertIn("Commit(s): abc123, def456.", text)
 
     def test_bad_input_names_the_file_and_the_column(self):
         write(os.path.join(self.dir, "runs.csv"), ["object", "strategy"], [["ship", "map_nbv"]])

@@ -270,13 +270,19 @@ class StandoffViewSpace : public ViewSpace {
  public:
   using ViewSpace::ViewSpace;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
-    return tiled(f, [&](double s, double, int n, int, double z, double) { return ellipseRing(f, s, n, z, z); });
+    return tiled(f, [&](const Band& b) { return ellipseRing(f, b.standoff, b.ellipse_views, b.z, b.z); });
   }
 
  protected:
-  // ring(s, across, n, min_n, z, half_band): the level views of the band of height z +-
-  // half_band, `across` apart along the ring: n on the footprint's ellipse; at least min_n, the
-  // team's share of the views (no azimuth step: a contour is tiled by the image's width).
+  // One band of level views, z +- half_band, at the stand-off from the object, `across` apart
+  // along its ring: ellipse_views on the footprint's ellipse; at least min_views, the team's
+  // share (no azimuth step: a contour is tiled by the image's width).
+  struct Band {
+    double standoff, across;
+    int ellipse_views, min_views;
+    double z, half_band;
+  };
+  // ring(band): the band's views.
   template <typename Ring>
   std::vector<CandidateView> tiled(const ObjectFrame& f, Ring ring) const {
     const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
@@ -292,7 +298,7 @@ class StandoffViewSpace : public ViewSpace {
     std::vector<CandidateView> views;
     for (int i = 0; i < rings; ++i) {
       const double z = f.zmin + height * (i + 0.5) / rings;
-      const auto r = ring(s, across, n, teamShare(rings), z, 0.5 * height / rings);  // level views, each covering its band
+      const auto r = ring(Band{s, across, n, teamShare(rings), z, 0.5 * height / rings});  // each view covers its band
       views.insert(views.end(), r.begin(), r.end());
     }
     // Straight down from s above the top, tiled over the footprint (the image's height runs
@@ -322,9 +328,9 @@ class StandoffContourViewSpace : public StandoffViewSpace {
  public:
   using StandoffViewSpace::StandoffViewSpace;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
-    return tiled(f, [&](double s, double across, int n, int min_n, double z, double half_band) {
-      auto views = contourRing(f, s, across, min_n, z, half_band);
-      return views.empty() ? ellipseRing(f, s, n, z, z) : views;  // a band without points
+    return tiled(f, [&](const Band& b) {
+      auto views = contourRing(f, b.standoff, b.across, b.min_views, b.z, b.half_band);
+      return views.empty() ? ellipseRing(f, b.standoff, b.ellipse_views, b.z, b.z) : views;  // a band without points
     });
   }
 
