@@ -35,6 +35,8 @@ strategies:
   - type: map_nbv
     name: map_nbv_standoff
     profile: large_objects
+    view_space: {type: standoff, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3,
+                 extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
   - type: map_nbv                 # the same, each band's views at the stand-off from its nearest surface
     name: map_nbv_contour
     profile: large_objects

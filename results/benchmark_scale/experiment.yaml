@@ -20,22 +20,28 @@ objects:
     size: 250.0
 strategies:
   - type: map_nbv
+    name: map_nbv_standoff
     profile: large_objects
+    view_space: {type: standoff, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3, extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
+  - type: map_nbv
+    name: map_nbv_contour
+    profile: large_objects
+    view_space: {type: standoff_contour, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3, extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
 team_sizes: [8, 16, 32]
-seeds: [1]
+seeds: [1, 2, 3]
 objects_resolved:
   - id: watercraft_000
     class: watercraft
     source: procedural
-    mesh: /work/main/data/procedural/watercraft_000.obj
+    mesh: /tmp/cc1/data/procedural/watercraft_000.obj
     up_axis: z
     size: 300
     scale: 1
   - id: tower_000
     class: tower
     source: procedural
-    mesh: /work/main/data/procedural/tower_000.obj
+    mesh: /tmp/cc1/data/procedural/tower_000.obj
     up_axis: z
     size: 250
     scale: 1
-commit: 4ffc52c211e4+dirty
+commit: 5faa6a6034d0

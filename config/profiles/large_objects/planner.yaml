@@ -13,7 +13,13 @@ max_iterations: 24
 planner:
   continuation_of_height: 0.0  # not measured on these objects yet (their views stand within range anyway)
   candidates:
-    type: standoff
+    # Each band's views on its contour at the stand-off from the band's nearest predicted surface
+    # (standoff_contour), not on an ellipse that far outside the whole footprint (standoff):
+    # config/benchmark_scale.yaml, 3 seeds, coverage at 1% on the 300 m ship 0.868 / 0.893 /
+    # 0.898 against 0.683 / 0.758 / 0.744 at 8 / 16 / 32 robots, the tower level (0.948-0.949
+    # against 0.951-0.953), distance level; config/benchmark_hard.yaml likewise (0.766 / 0.813
+    # against 0.664 / 0.775 at 4 / 8 robots).
+    type: standoff_contour
     standoff_of_d_max: 0.6    # small objects: as ellipse_cap
     standoff_of_range: 0.5    # large ones: at most half the camera's range from the footprint
     overlap: 0.3
