@@ -5,7 +5,6 @@
 #include <limits>
 #include <unordered_map>
 
-
 namespace mapnbv {
 
 namespace {
@@ -17,11 +16,13 @@ void continueSide(const PointCloud& observed, double edge, double end, double pr
   if (up * (end - edge) < 2.0 * v) return;            // no room (the ground)
   if (up * (end - predicted_edge) < 2.0 * v) return;  // the prediction itself goes on that far
   // The layer: one point per voxel column within 2 voxels of the edge.
-  std::unordered_map<long long, Point> columns;
+  const auto column = [v](float c) {
+    return static_cast<unsigned long long>(static_cast<long long>(std::floor(c / v)));
+  };
+  std::unordered_map<unsigned long long, Point> columns;  // column (x, y) index pairs, 32 bits each
   for (const auto& p : observed) {
     if (up * (edge - p.z()) > 2.0 * v) continue;
-    const long long key = (static_cast<long long>(std::floor(p.x() / v)) << 32) ^
-                          static_cast<long long>(static_cast<unsigned int>(std::floor(p.y() / v)));
+    const unsigned long long key = (column(p.x()) << 32) ^ static_cast<unsigned int>(column(p.y()));
     auto it = columns.find(key);
     if (it == columns.end() || up * (p.z() - it->second.z()) > 0.0) columns[key] = p;  // the outermost
   }
