@@ -5,7 +5,8 @@
 // network (trained on whole views) then predicts an object of the band's height, and the view
 // space placed around that prediction (centre, d_max, z range) stands too close and too low to
 // see the rest: on the development towers and rockets the team's coverage after the first
-// decision was 0.56-0.85 against 0.88-0.98 with the true shape (results/benchmark, round 0).
+// decision was 0.56-0.85 against 0.88-0.98 with the true shape (2 robots, round 0;
+// results/benchmark_prediction, map_nbv_no_continuation against oracle).
 // The map says where this happens: above a cut-off top (below a cut-off bottom) no ray has
 // passed, so the space there is unknown, while above a top seen in full the rays that went past
 // it made the space free.
