@@ -131,6 +131,26 @@ TEST(Continuation, ThePlannerPlacesItsViewsAroundTheWholeHeightAndSaysSo) {
   EXPECT_NE(d.describe().find("cut-off edge"), std::string::npos) << d.describe();
 }
 
+// The one place both the sequential planners and centralized_optimal take the continuation from.
+TEST(Continuation, ThePlannersContinuationIsTheCoreOnesWithItsSettings) {
+  const Scan s = scanCylinder(6.0, 14.0);
+  NbvPlannerConfig cfg;
+  cfg.voxel_size = 0.2;
+  cfg.object_size = 10.0;
+  cfg.path.ground_height = 0.0;
+  EXPECT_TRUE(NbvPlanner(cfg).continuation(s.observed, s.observed, &s.map).empty());  // off by default
+  cfg.continuation_of_height = 1.0;
+  const NbvPlanner p(cfg);
+  ContinuationConfig ten = config();
+  ten.object_size = 10.0;
+  const PointCloud expected = cutOffContinuation(s.observed, s.observed, s.map, ten);
+  ASSERT_FALSE(expected.empty());
+  const PointCloud got = p.continuation(s.observed, s.observed, &s.map);
+  ASSERT_EQ(got.size(), expected.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], expected[i]);
+  EXPECT_TRUE(p.continuation(s.observed, s.observed, nullptr).empty());  // no map: nothing known cut off
+}
+
 TEST(Continuation, TheKeyIsReadAndChecked) {
   NbvPlannerConfig c;
   ConfigReader ok(YAML::Load("{continuation_of_height: 0.5}"), "planner.yaml");

@@ -257,6 +257,14 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
   return p;
 }
 
+PointCloud NbvPlanner::continuation(const PointCloud& observed, const PointCloud& predicted,
+                                   const SceneOccupancy* occupancy) const {
+  if (!occupancy || !(config_.continuation_of_height > 0.0)) return {};
+  return cutOffContinuation(observed, predicted, *occupancy,
+                            ContinuationConfig{config_.continuation_of_height, config_.voxel_size,
+                                               config_.path.ground_height, config_.object_size});
+}
+
 PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, const PointCloud& observed,
                                                const PointCloud& predicted_in, const SceneOccupancy* occupancy,
                                                NbvDecision* claim_free) const {
@@ -266,16 +274,11 @@ PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, co
   p.observed = observed;
   p.occupancy = occupancy;
   PointCloud continued;
-  if (occupancy && config_.continuation_of_height > 0.0) {
-    const PointCloud past = cutOffContinuation(
-        observed, predicted_in, *occupancy,
-        ContinuationConfig{config_.continuation_of_height, config_.voxel_size, config_.path.ground_height,
-                           config_.object_size});
-    if (!past.empty()) {
-      continued = predicted_in;
-      continued.insert(continued.end(), past.begin(), past.end());
-      p.continued_points = past.size();
-    }
+  const PointCloud past = continuation(observed, predicted_in, occupancy);
+  if (!past.empty()) {
+    continued = predicted_in;
+    continued.insert(continued.end(), past.begin(), past.end());
+    p.continued_points = past.size();
   }
   const PointCloud& predicted = p.continued_points > 0 ? continued : predicted_in;
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);

@@ -200,6 +200,11 @@ class NbvPlanner {
   std::vector<CandidateEvaluation> evaluateGains(const std::vector<CandidateView>& views, const PointCloud& observed,
                                                  const PointCloud& predicted, const std::vector<Claim>& claims,
                                                  const SceneOccupancy* occupancy = nullptr) const;
+  // The points the cut-off continuation adds to `predicted` (planning/continuation.h; empty when
+  // continuation_of_height is 0, without `occupancy` or where nothing is cut off). The view space
+  // and the gains are computed on `predicted` plus these (also by the centralized strategies).
+  PointCloud continuation(const PointCloud& observed, const PointCloud& predicted,
+                          const SceneOccupancy* occupancy) const;
   // Of the voxels a view was to see (its claim), those that `observed` (after its capture)
   // holds nowhere within one voxel: refuted by looking (refute_unseen).
   VoxelKeySet unseenAfterLooking(const std::vector<VoxelKey>& expected, const PointCloud& observed) const;

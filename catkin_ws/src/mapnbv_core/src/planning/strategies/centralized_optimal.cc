@@ -34,8 +34,11 @@ class CentralizedOptimalStrategy : public TeamStrategy {
       return out;
     }
     const auto prediction = std::make_shared<const PointCloud>(predictor_->predict(observed));
-    const PointCloud& predicted = *prediction;
     const auto t_assign = std::chrono::steady_clock::now();
+    // Views and gains on the same continued prediction as the sequential planners'.
+    PointCloud predicted = *prediction;
+    const PointCloud past = planner_.continuation(observed, predicted, &fusion.occupancy());
+    predicted.insert(predicted.end(), past.begin(), past.end());
     const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.planner.candidates, &fusion.occupancy());
     const std::vector<CandidateEvaluation> gains = planner_.evaluateGains(views, observed, predicted, {}, &fusion.occupancy());
 
