@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <map>
+#include <utility>
 
 namespace mapnbv {
 
@@ -15,14 +16,13 @@ void continueSide(const PointCloud& observed, double edge, double end, double pr
   const double v = c.voxel_size;
   if (up * (end - edge) < 2.0 * v) return;            // no room (the ground)
   if (up * (end - predicted_edge) < 2.0 * v) return;  // the prediction itself goes on that far
-  // The layer: one point per voxel column within 2 voxels of the edge.
-  const auto column = [v](float c) {
-    return static_cast<unsigned long long>(static_cast<long long>(std::floor(c / v)));
-  };
-  std::unordered_map<unsigned long long, Point> columns;  // column (x, y) index pairs, 32 bits each
+  // The layer: one point per voxel column within 2 voxels of the edge. Ordered by column, so the
+  // continued points come in the same order whatever the standard library's hashing.
+  const auto column = [v](float c) { return static_cast<int>(std::floor(c / v)); };
+  std::map<std::pair<int, int>, Point> columns;
   for (const auto& p : observed) {
     if (up * (edge - p.z()) > 2.0 * v) continue;
-    const unsigned long long key = (column(p.x()) << 32) ^ static_cast<unsigned int>(column(p.y()));
+    const std::pair<int, int> key(column(p.x()), column(p.y()));
     auto it = columns.find(key);
     if (it == columns.end() || up * (p.z() - it->second.z()) > 0.0) columns[key] = p;  // the outermost
   }
