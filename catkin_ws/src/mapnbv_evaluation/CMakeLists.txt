@@ -11,6 +11,7 @@ catkin_package()
 catkin_install_python(PROGRAMS
   scripts/make_report.py
   scripts/plot_scale.py
+  scripts/merge_tables.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Installed beside the script (the devel-space relay runs the source file, which finds
 # scripts/report/ next to it).
@@ -33,5 +34,8 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   catkin_run_tests_target(pyunit test_plot_scale pyunit-test_plot_scale.xml
     COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_scale.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_plot_scale.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  catkin_run_tests_target(pyunit test_merge_tables pyunit-test_merge_tables.xml
+    COMMAND "${MAPNBV_EVALUATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_merge_tables.py --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_merge_tables.xml"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
