@@ -67,7 +67,9 @@ planner:
     max_iterations: 4000
     max_time: 0.5         # CPU s of the planning thread per query (a cap; load elsewhere does not count)
     max_total_time: 0.0   # CPU s for all searches of one decision, then the rest count unreachable (0: no cap)
-    check_resolution: 0.25
+    check_resolution: 0.25      # metres between collision checks along an edge, at least
+    check_resolution_of_map: 0.5  # ... and at least this x the OctoMap's cells (0.25 m on a 20 m object's
+                                # 0.5 m cells; 3.75 m on a 300 m ship's 7.5 m: the same cells, 15x fewer lookups)
     simplify_iterations: 50
   camera:                 # the robots' depth camera (as in the simulator YAML)
     width: 640

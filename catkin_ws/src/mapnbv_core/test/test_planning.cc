@@ -442,6 +442,49 @@ TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
   EXPECT_NEAR(straight->length, 2.0, 1e-9);
 }
 
+// Edges are checked at half the map's cells, not every check_resolution: on a coarse map (1 m
+// cells, a wall one cell thick) the half-cell step still stops at the wall, and the paths it
+// plans are free at a 0.1 m step too.
+TEST(PathPlanner, EdgesAreCheckedAtHalfTheMapsCells) {
+  SceneOccupancy occ(1.0);
+  PointCloud wall;
+  for (double y = -4; y <= 4; y += 0.25)
+    for (double z = 0.25; z <= 6; z += 0.25) wall.emplace_back(0.f, y, z);
+  for (double y = -10; y <= 10; y += 2)
+    for (double z = 0.5; z <= 9; z += 1.5) {
+      occ.insertScan(Eigen::Vector3d(-8, y, z), wall);
+      occ.insertScan(Eigen::Vector3d(8, y, z), wall);
+    }
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.3;
+  cfg.unknown_margin = 0.0;
+  cfg.bounds_margin = 6.0;
+  cfg.check_resolution = 0.1;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-0.5, -4, 0), Eigen::Vector3d(0.5, 4, 6));
+  const PathPlanner fine(occ, box, cfg);
+  EXPECT_DOUBLE_EQ(fine.checkStep(), 0.1);
+  cfg.check_resolution_of_map = 0.5;
+  const PathPlanner coarse(occ, box, cfg);
+  EXPECT_DOUBLE_EQ(coarse.checkStep(), 0.5);
+  const Eigen::Vector3d a(-4, 0.3, 2.2), b(4, -0.2, 2.7);
+  EXPECT_FALSE(coarse.segmentFree(a, b));
+  for (double y : {-3.0, 0.0, 3.0}) EXPECT_FALSE(coarse.segmentFree(Eigen::Vector3d(-2, y, 1), Eigen::Vector3d(2, y + 0.4, 5)));
+  const auto path = coarse.plan(a, b);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_GT(path->length, (b - a).norm() + 1.0);
+  for (size_t i = 1; i < path->waypoints.size(); ++i)
+    EXPECT_TRUE(fine.segmentFree(path->waypoints[i - 1], path->waypoints[i])) << i;
+  cfg.check_resolution = 2.0;  // check_resolution stays a lower bound
+  EXPECT_DOUBLE_EQ(PathPlanner(occ, box, cfg).checkStep(), 2.0);
+  ConfigReader bad(YAML::Load("{check_resolution_of_map: 1.5}"), "planner.yaml");
+  try {
+    PathPlannerConfig::fromConfig(bad);
+    FAIL() << "a step past the map's cells was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("check_resolution_of_map"), std::string::npos) << e.what();
+  }
+}
+
 // min_gain_ratio: a view that would see less new surface than that share of the predicted
 // surface is not worth a flight, and the robot holds; new surface leaves out the predicted voxels
 // next to observed ones (a point a fraction of a voxel off the observed surface).

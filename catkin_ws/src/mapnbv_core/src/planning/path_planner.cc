@@ -11,6 +11,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <time.h>
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -30,6 +31,7 @@ PathPlannerConfig PathPlannerConfig::fromConfig(ConfigReader& r) {
   r.get("max_time", &c.max_time);
   r.get("max_total_time", &c.max_total_time);
   r.get("check_resolution", &c.check_resolution);
+  r.get("check_resolution_of_map", &c.check_resolution_of_map);
   r.get("simplify_iterations", &c.simplify_iterations);
   r.checkNonNegative("robot_radius", c.robot_radius);
   r.checkNonNegative("unknown_margin", c.unknown_margin);
@@ -38,6 +40,7 @@ PathPlannerConfig PathPlannerConfig::fromConfig(ConfigReader& r) {
   r.checkPositive("max_time", c.max_time);
   r.checkNonNegative("max_total_time", c.max_total_time);
   r.checkPositive("check_resolution", c.check_resolution);
+  r.checkRange("check_resolution_of_map", c.check_resolution_of_map, 0.0, 1.0);  // beyond a cell, walls get skipped
   r.checkRange("simplify_iterations", c.simplify_iterations, 0, 100000);
   return c;
 }
@@ -85,7 +88,9 @@ double pathLength(const std::vector<Eigen::Vector3d>& w) {
 
 PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBox3d& predicted_box,
                          const PathPlannerConfig& config, const Eigen::AlignedBox3d& must_reach)
-    : occupancy_(occupancy), config_(config) {
+    : occupancy_(occupancy),
+      config_(config),
+      check_step_(std::max(config.check_resolution, config.check_resolution_of_map * occupancy.resolution())) {
   unknown_box_ = predicted_box;
   unknown_box_.min().array() -= config.unknown_margin;
   unknown_box_.max().array() += config.unknown_margin;
@@ -93,7 +98,7 @@ PathPlanner::PathPlanner(const SceneOccupancy& occupancy, const Eigen::AlignedBo
   bounds_.min().array() -= config.bounds_margin;
   bounds_.max().array() += config.bounds_margin;
   if (!must_reach.isEmpty()) {  // with room for the robot around the outermost of them
-    const double room = config.robot_radius + config.check_resolution;
+    const double room = config.robot_radius + check_step_;
     bounds_.extend(must_reach.min() - Eigen::Vector3d::Constant(room));
     bounds_.extend(must_reach.max() + Eigen::Vector3d::Constant(room));
   }
@@ -166,7 +171,7 @@ bool PathPlanner::isFree(const Eigen::Vector3d& p) const {
 
 bool PathPlanner::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   const double len = (b - a).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(len / config_.check_resolution)));
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / check_step_)));
   for (int s = 0; s <= steps; ++s)
     if (!isFree(a + (b - a) * (static_cast<double>(s) / steps))) return false;
   return true;
@@ -199,7 +204,7 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
     return isFree(Eigen::Vector3d(v->values[0], v->values[1], v->values[2]));
   });
   const double extent = (bounds_.max() - bounds_.min()).norm();
-  si->setStateValidityCheckingResolution(std::min(1.0, config_.check_resolution / extent));
+  si->setStateValidityCheckingResolution(std::min(1.0, check_step_ / extent));
   si->setMotionValidator(std::make_shared<SegmentValidator>(si, *this));
   si->setup();
   ob::ScopedState<ob::RealVectorStateSpace> s(space), g(space);

@@ -25,7 +25,11 @@ struct PathPlannerConfig {
   // goals that need a search count as unreachable (and as timeouts): a robot boxed in by unknown
   // space then gives up in bounded time instead of trying every candidate for max_time.
   double max_total_time = 0.0;
-  double check_resolution = 0.25;   // metres between collision checks along edges
+  double check_resolution = 0.25;   // metres between collision checks along edges (at least)
+  // x the OctoMap's resolution: edges are checked every max(check_resolution, this x resolution).
+  // Checks much closer than the map's cells look up the same cell again and again: around a
+  // 300 m ship (7.5 m cells) a 0.25 m step made a search ~15x dearer for the same answer.
+  double check_resolution_of_map = 0.0;
   int simplify_iterations = 50;
 
   static PathPlannerConfig fromConfig(ConfigReader& reader);
@@ -55,12 +59,15 @@ class PathPlanner {
   // Queries that the CPU-time cap (max_time) ended before max_iterations: a slower CPU can turn
   // a reachable view into an unreachable one there, so the planners count and report them.
   int timeouts() const { return timeouts_; }
+  // Metres between collision checks along an edge (check_resolution, check_resolution_of_map).
+  double checkStep() const { return check_step_; }
 
  private:
   const SceneOccupancy& occupancy_;
   mutable Eigen::Vector3d start_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::AlignedBox3d unknown_box_, bounds_;
   PathPlannerConfig config_;
+  double check_step_;
   mutable int timeouts_ = 0;
   mutable double spent_ = 0.0;  // CPU seconds of searches so far (max_total_time)
 };
