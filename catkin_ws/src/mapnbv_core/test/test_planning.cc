@@ -97,8 +97,8 @@ NbvPlannerConfig smallPlannerConfig() {
 }
 // A wall x in [-0.2, 0.2], y in [-3, 3], z in [0, 4], scanned from both sides so that the air
 // around it is known free.
-SceneOccupancy wallScene() {
-  SceneOccupancy occ(0.2);
+SceneOccupancy wallScene(double resolution = 0.2) {
+  SceneOccupancy occ(resolution);
   PointCloud wall;
   for (double y = -3; y <= 3; y += 0.1)
     for (double z = 0.1; z <= 4; z += 0.1) wall.emplace_back(0.f, y, z);
@@ -446,29 +446,21 @@ TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
 // cells, a wall one cell thick) the half-cell step still stops at the wall, and the paths it
 // plans are free at a 0.1 m step too.
 TEST(PathPlanner, EdgesAreCheckedAtHalfTheMapsCells) {
-  SceneOccupancy occ(1.0);
-  PointCloud wall;
-  for (double y = -4; y <= 4; y += 0.25)
-    for (double z = 0.25; z <= 6; z += 0.25) wall.emplace_back(0.f, y, z);
-  for (double y = -10; y <= 10; y += 2)
-    for (double z = 0.5; z <= 9; z += 1.5) {
-      occ.insertScan(Eigen::Vector3d(-8, y, z), wall);
-      occ.insertScan(Eigen::Vector3d(8, y, z), wall);
-    }
+  const SceneOccupancy occ = wallScene(1.0);
   PathPlannerConfig cfg;
   cfg.robot_radius = 0.3;
   cfg.unknown_margin = 0.0;
   cfg.bounds_margin = 6.0;
   cfg.check_resolution = 0.1;
-  const Eigen::AlignedBox3d box(Eigen::Vector3d(-0.5, -4, 0), Eigen::Vector3d(0.5, 4, 6));
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-0.5, -3, 0), Eigen::Vector3d(0.5, 3, 4));
   const PathPlanner fine(occ, box, cfg);
   EXPECT_DOUBLE_EQ(fine.checkStep(), 0.1);
   cfg.check_resolution_of_map = 0.5;
   const PathPlanner coarse(occ, box, cfg);
   EXPECT_DOUBLE_EQ(coarse.checkStep(), 0.5);
-  const Eigen::Vector3d a(-4, 0.3, 2.2), b(4, -0.2, 2.7);
+  const Eigen::Vector3d a(-4, 0.3, 1.2), b(4, -0.2, 1.7);
   EXPECT_FALSE(coarse.segmentFree(a, b));
-  for (double y : {-3.0, 0.0, 3.0}) EXPECT_FALSE(coarse.segmentFree(Eigen::Vector3d(-2, y, 1), Eigen::Vector3d(2, y + 0.4, 5)));
+  for (double y : {-2.5, 0.0, 2.5}) EXPECT_FALSE(coarse.segmentFree(Eigen::Vector3d(-2, y, 1), Eigen::Vector3d(2, y + 0.4, 3.5)));
   const auto path = coarse.plan(a, b);
   ASSERT_TRUE(path.has_value());
   EXPECT_GT(path->length, (b - a).norm() + 1.0);
