@@ -20,3 +20,6 @@ filter:
   outlier_factor: 3.0     # drop points whose mean neighbour distance exceeds this x the median
   extent_margin: 0.1      # x object_size: tolerance of the size bound (a point no object of that size
                           # containing the observation could reach is dropped; < 0: off)
+  enclosed_max_open: -1   # >= 0: drop points with at most this many of 26 rays leaving the observation
+                          # (inside it). 8: completion CD better at 3+ views, missions worse (off;
+                          # models_onnx/MODEL.md "Points the observation encloses")

@@ -298,6 +298,57 @@ TEST(Predictor, FilterSizeBoundKeepsTheBackOfAThinObservation) {
   EXPECT_EQ(s.kept, 2u);
 }
 
+TEST(Predictor, FilterDropsPointsEnclosedByTheObservationOnly) {
+  // A 4 m cube [-2, 2]^2 x [0, 4] observed on its four sides and top, not its bottom.
+  PointCloud obs;
+  for (float a = -2; a <= 2.001f; a += 0.1f)
+    for (float b = 0; b <= 4.001f; b += 0.1f) {
+      obs.emplace_back(-2.f, a, b);
+      obs.emplace_back(2.f, a, b);
+      obs.emplace_back(a, -2.f, b);
+      obs.emplace_back(a, 2.f, b);
+    }
+  for (float x = -2; x <= 2.001f; x += 0.1f)
+    for (float y = -2; y <= 2.001f; y += 0.1f) obs.emplace_back(x, y, 4.f);
+  PointCloud bottom;  // the unseen bottom face: 9 of the 26 rays leave through it
+  for (float x = -1.5f; x <= 1.501f; x += 0.2f)
+    for (float y = -1.5f; y <= 1.501f; y += 0.2f) bottom.emplace_back(x, y, 0.f);
+  PointCloud inside, low;  // layers inside the cube, 2 m and 0.5 m up
+  for (float x = -1.f; x <= 1.001f; x += 0.2f)
+    for (float y = -1.f; y <= 1.001f; y += 0.2f) {
+      inside.emplace_back(x, y, 2.f);
+      low.emplace_back(x, y, 0.5f);
+    }
+  PredictionFilterConfig f;
+  f.voxel_size = 0.1;
+  f.outlier_neighbours = 0;
+  f.enclosed_max_open = 8;
+  FilterStats s;
+  filterPrediction(obs, bottom, nullptr, f, &s);
+  EXPECT_EQ(s.enclosed, 0u);
+  EXPECT_EQ(s.kept, bottom.size());
+  // Just above the open face every downward ray leaves: kept.
+  filterPrediction(obs, low, nullptr, f, &s);
+  EXPECT_EQ(s.kept, low.size());
+  // Halfway up, fewer than 9 rays find the opening: dropped, although a camera below could see
+  // the layer. What the rays cannot tell from an inside; why missions keep the filter off
+  // (a cooling tower's inner wall, seen through its open top, is dropped the same way).
+  filterPrediction(obs, inside, nullptr, f, &s);
+  EXPECT_EQ(s.enclosed, inside.size());
+  // With the bottom observed as well, the layer is inside a closed surface: dropped.
+  PointCloud closed = obs;
+  for (float x = -2; x <= 2.001f; x += 0.1f)
+    for (float y = -2; y <= 2.001f; y += 0.1f) closed.emplace_back(x, y, 0.f);
+  filterPrediction(closed, inside, nullptr, f, &s);
+  EXPECT_EQ(s.enclosed, inside.size());
+  EXPECT_EQ(s.kept, 0u);
+  // Off (the default): kept.
+  f.enclosed_max_open = -1;
+  filterPrediction(closed, inside, nullptr, f, &s);
+  EXPECT_EQ(s.enclosed, 0u);
+  EXPECT_EQ(s.kept, inside.size());
+}
+
 TEST(Predictor, FilterDropsStraysFarPointsAndUncertainPoints) {
   PointCloud obs;  // the -y long face of a 4 x 1 x 1 box (no object size given: 4 m, its longest side)
   for (float x = -2; x <= 2.001f; x += 0.1f)

@@ -69,7 +69,7 @@ struct Method {
 Method parseMethod(const std::string& spec, cli::Parser& p) {
   static const std::vector<std::string> known = {"none", "mirror", "principal_symmetry", "network_raw", "network"};
   static const std::vector<std::string> keys = {"observed_radius", "max_error", "outlier_neighbours", "outlier_factor",
-                                                "extent_margin"};
+                                                "extent_margin", "enclosed_max_open"};
   Method m;
   m.label = spec;
   std::stringstream ss(spec);
@@ -84,7 +84,7 @@ Method parseMethod(const std::string& spec, cli::Parser& p) {
     const std::string key = item.substr(0, eq);
     if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
       p.fail("--methods: '" + item + "' in '" + spec + "': expected KEY=VALUE with KEY one of observed_radius, "
-             "max_error, outlier_neighbours, outlier_factor, extent_margin");
+             "max_error, outlier_neighbours, outlier_factor, extent_margin, enclosed_max_open");
     char* end = nullptr;
     const double v = std::strtod(item.c_str() + eq + 1, &end);
     if (*end || !std::isfinite(v)) p.fail("--methods: '" + item + "': expected a number");
@@ -101,6 +101,7 @@ void applyFilter(const Method& m, PredictionFilterConfig* f) {
     else if (k == "outlier_neighbours") f->outlier_neighbours = static_cast<int>(v);
     else if (k == "outlier_factor") f->outlier_factor = v;
     else if (k == "extent_margin") f->extent_margin = v;
+    else if (k == "enclosed_max_open") f->enclosed_max_open = static_cast<int>(v);
   }
 }
 

@@ -10,7 +10,13 @@
 //     each coordinate of an object point lies within object_size of the far end of the observed
 //     extent (per axis: [observed max - size, observed min + size]); points outside that box,
 //     grown by a tolerance, cannot be on the object and are dropped. This bound does not cut the
-//     back of an object seen from one side, however thin the observation is in depth.
+//     back of an object seen from one side, however thin the observation is in depth;
+//   - optionally (enclosed_max_open >= 0), points the observed surface encloses: a point from
+//     which (almost) every one of 26 rays meets an observed voxel before it leaves the
+//     observation's box lies inside the object, where no camera outside sees it. A point on an
+//     unseen side or under the object has open directions; one deep in a narrow opening (a
+//     cooling tower's inner wall) has few and is dropped too, which costs missions coverage, so
+//     it is off by default (models_onnx/MODEL.md).
 // So as more is observed the prediction approaches the observation, never drifts from it. (The
 // planner also drops predicted points in space its OctoMap knows to be free: nbv_planner.h.)
 #include <vector>
@@ -29,13 +35,14 @@ struct PredictionFilterConfig {
   double outlier_factor = 3.0;     // drop mean-neighbour distances above factor x their median
   double object_size = 0.0;        // metres: the object's longest side (callers set it; 0: the observed box's)
   double extent_margin = 0.1;      // x object_size: tolerance of the size bound (< 0: off)
+  int enclosed_max_open = -1;      // a point with at most this many of its 26 rays escaping the observation is inside it (-1: off)
 
   // Reads the keys above (except voxel_size and object_size); does not reject unknown keys.
   static PredictionFilterConfig fromConfig(ConfigReader& reader);
 };
 
 struct FilterStats {
-  std::size_t raw = 0, near_observed = 0, uncertain = 0, outside_extent = 0, outliers = 0, kept = 0;
+  std::size_t raw = 0, near_observed = 0, uncertain = 0, outside_extent = 0, enclosed = 0, outliers = 0, kept = 0;
 };
 
 // `errors` (optional, one per predicted point): the network's predicted RMS error of each point,
