@@ -44,6 +44,7 @@ planner:
     cap_height_of_d_max: 0.6  # the cap ring this x d_max above the predicted top, radius 0.6 d_max
     cap_radius_of_d_max: 0.6
     cap_step_deg: 60.0
+    within_range_of_range: 0.6  # rings at most the footprint's radius + this x the camera's range out (0: the paper)
     extent_percentile: 1.0    # centre, d_max and z range from this quantile of the prediction (1: the max, as measured)
     min_views_per_robot: 3    # at least this many ring views per team member (teams above 12: a finer azimuth step)
     ground_height: 0.0        # views lower than ground_height + min_height are dropped (the scene's ground)

@@ -15,6 +15,7 @@ planner:
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]
     extent_percentile: 1.0
+    within_range_of_range: 0.0  # rings at 1.2-1.5 d_max whatever the camera's range
     min_height: -1.0e9        # no ground, proximity or obstacle checks on the views: the paper has none
     safety_distance: 0.0
     obstacle_clearance: 0.0

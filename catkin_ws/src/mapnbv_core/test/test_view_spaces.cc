@@ -359,3 +359,44 @@ TEST(ViewSpaces, StandoffContourViewsStandOffTheSurfaceNotTheExtents) {
   // A robot that has seen one voxel: d_max and the stand-off are 0, no contour: views anyway.
   EXPECT_FALSE(generateCandidateViews(PointCloud{Eigen::Vector3f(1, 2, 3)}, contour).empty());
 }
+
+// A 60 m tower of 8 x 8 m and a 25 m camera: the paper's rings (1.2-1.5 d_max, 37-46 m from the
+// centre) put the faces out of range; within_range_of_range keeps the rings and the cap within
+// 0.6 x 25 m of the footprint's radius and the top, and the views see more of the tower.
+TEST(ViewSpaces, RingsAndCapStayWithinTheCamerasReach) {
+  const Eigen::Vector3d lo(-4, -4, 0), hi(4, 4, 60);
+  const TriangleMesh tower = test::box(lo.cast<float>(), hi.cast<float>());
+  RayCaster rc;
+  rc.addMesh(tower, Label::kTarget);
+  rc.commit();
+  PointCloud faces;  // just outside the side faces
+  for (const auto& p : sampleSurface(tower, 8000, 21)) {
+    Eigen::Vector3f q = p;
+    for (int i = 0; i < 2; ++i) {
+      if (std::abs(p[i] - lo[i]) < 1e-3) q[i] -= 0.05f;
+      if (std::abs(p[i] - hi[i]) < 1e-3) q[i] += 0.05f;
+    }
+    if (q.z() > 1e-3f && q.z() < 60.f - 1e-3f) faces.push_back(q);
+  }
+  const PointCloud surface = sampleSurface(tower, 4000, 22);
+  NbvPlannerConfig pc;
+  pc.camera.max_range = 25.0;
+  const CameraModel cam = CameraModel::fromConfig(pc.camera);
+  const NbvPlanner planner(pc);
+  CandidateViewConfig unbounded = spaceOf("pitched_cap"), bounded = spaceOf("pitched_cap");
+  unbounded.forCamera(pc.camera);
+  bounded.forCamera(pc.camera);
+  bounded.within_range_of_range = 0.6;
+  const auto far = generateCandidateViews(surface, unbounded);
+  const auto near = generateCandidateViews(surface, bounded);
+  ASSERT_EQ(far.size(), near.size());
+  const double r_horizontal = std::sqrt(32.0);  // the corners
+  for (const auto& v : near) {
+    EXPECT_LE(v.position.head<2>().norm(), r_horizontal + 15.0 + 0.5);
+    EXPECT_LE(v.position.z(), 60.0 + 15.0 + 1e-6);
+  }
+  double far_out = 0.0;
+  for (const auto& v : far) far_out = std::max(far_out, v.position.head<2>().norm());
+  EXPECT_GT(far_out, 44.0);  // 1.5 d_max, d_max ~30.5 m
+  EXPECT_GT(fractionSeen(rc, cam, planner, near, faces), fractionSeen(rc, cam, planner, far, faces) + 0.2);
+}

@@ -33,6 +33,8 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("cap_height_of_d_max", &c.cap_height_of_d_max);
   r.get("cap_radius_of_d_max", &c.cap_radius_of_d_max);
   r.get("cap_step_deg", &c.cap_step_deg);
+  r.get("within_range_of_range", &c.within_range_of_range);
+  r.checkRange("within_range_of_range", c.within_range_of_range, 0.0, 1.0);
   r.get("standoff_of_d_max", &c.standoff_of_d_max);
   r.get("standoff_of_range", &c.standoff_of_range);
   r.get("overlap", &c.overlap);
@@ -74,6 +76,7 @@ namespace {
 struct ObjectFrame {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double zmin = 0.0, zmax = 0.0, d_max = 0.0;
+  double r_horizontal = 0.0;  // horizontal distance from the centre (at the quantile)
   Eigen::Vector2d axis_major = Eigen::Vector2d::UnitX(), axis_minor = Eigen::Vector2d::UnitY();
   double half_major = 0.0, half_minor = 0.0;  // footprint half-extents along the axes
   Eigen::Vector2d footprint_centre = Eigen::Vector2d::Zero();
@@ -95,17 +98,20 @@ ObjectFrame objectFrame(const PointCloud& predicted, double q) {
   ObjectFrame f;
   for (const auto& p : predicted) f.centre += p.cast<double>();
   f.centre /= static_cast<double>(predicted.size());
-  std::vector<double> dist, z, u0, u1;
+  std::vector<double> dist, z, u0, u1, horizontal;
   dist.reserve(predicted.size());
+  horizontal.reserve(predicted.size());
   z.reserve(predicted.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& p : predicted) {
     dist.push_back((p.cast<double>() - f.centre).norm());
+    horizontal.push_back((p.head<2>().cast<double>() - f.centre.head<2>()).norm());
     z.push_back(p.z());
     const Eigen::Vector2d d = p.head<2>().cast<double>() - f.centre.head<2>();
     cov += d * d.transpose();
   }
   f.d_max = range(dist, q).second;
+  f.r_horizontal = range(horizontal, q).second;
   std::tie(f.zmin, f.zmax) = range(z, q);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
   f.axis_major = eig.eigenvectors().col(1).normalized();
@@ -148,12 +154,17 @@ class ViewSpace {
     const long wanted = static_cast<long>(c_.min_views_per_robot) * std::max(1, c_.team_size);
     return static_cast<int>((wanted + num_rings - 1) / std::max(1, num_rings));
   }
+  // A distance from the object (`base`: how far its surface lies) bounded by the camera's reach.
+  double withinReach(double distance, double base) const {
+    if (!(c_.within_range_of_range > 0.0)) return distance;
+    return std::min(distance, base + c_.within_range_of_range * c_.camera_max_range);
+  }
   // The paper's circles; `pitched`: each view looks at the centre.
   std::vector<CandidateView> rings(const ObjectFrame& f, bool pitched) const {
     std::vector<CandidateView> views;
     const int n = perRing(static_cast<int>(c_.rings.size()));
     for (const auto& ring : c_.rings) {
-      const double radius = ring.radius_of_d_max * f.d_max;
+      const double radius = withinReach(ring.radius_of_d_max * f.d_max, f.r_horizontal);
       const double z = f.centre.z() + ring.height_offset_of_z_range * (f.zmax - f.zmin);
       for (int k = 0; k < n; ++k) {
         const double az = 2.0 * M_PI * k / n;
@@ -169,8 +180,8 @@ class ViewSpace {
   // A ring above the object's top looking down at the centre, and one view straight above.
   std::vector<CandidateView> cap(const ObjectFrame& f) const {
     std::vector<CandidateView> views;
-    const double z = f.zmax + c_.cap_height_of_d_max * f.d_max;
-    const double radius = c_.cap_radius_of_d_max * f.d_max;
+    const double z = f.zmax + withinReach(c_.cap_height_of_d_max * f.d_max, 0.0);
+    const double radius = withinReach(c_.cap_radius_of_d_max * f.d_max, f.r_horizontal);
     const int n = steps(c_.cap_step_deg);
     for (int k = 0; radius > 0.0 && k < n; ++k) {
       const double az = 2.0 * M_PI * (k + 0.5) / n;
