@@ -25,7 +25,7 @@ objects:
 strategies:
   - type: map_nbv
     name: map_nbv_paper
-    view_space: {type: paper}        # the paper's rings (the default's view space is pitched_cap since 2026-12-19)
+    view_space: {type: paper}        # the paper's rings (the default's view space is pitched_cap since 223045b)
   - type: map_nbv
     name: map_nbv_pitched_cap
     view_space: {type: pitched_cap, ground_height: 0.0, min_height: 0.5, safety_distance: 1.0, obstacle_clearance: 1.0}
