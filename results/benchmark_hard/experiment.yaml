@@ -27,6 +27,7 @@ strategies:
   - type: map_nbv
     name: map_nbv_standoff
     profile: large_objects
+    view_space: {type: standoff, standoff_of_d_max: 0.6, standoff_of_range: 0.5, overlap: 0.3, extent_percentile: 0.98, min_height: -1.0e9, safety_distance: 0.0, obstacle_clearance: 0.0}
   - type: map_nbv
     name: map_nbv_contour
     profile: large_objects
@@ -40,43 +41,43 @@ objects_resolved:
   - id: fg_airplane_a320
     class: airplane
     source: flightgear
-    mesh: /tmp/cc13/data/flightgear/airplane/fg_airplane_a320.ac
+    mesh: /tmp/ccA/data/flightgear/airplane/fg_airplane_a320.ac
     up_axis: y
     size: 60
     scale: 1
   - id: fg_airplane_b744
     class: airplane
     source: flightgear
-    mesh: /tmp/cc13/data/flightgear/airplane/fg_airplane_b744.ac
+    mesh: /tmp/ccA/data/flightgear/airplane/fg_airplane_b744.ac
     up_axis: y
     size: 60
     scale: 1
   - id: fg_watercraft_trawler
     class: watercraft
     source: flightgear
-    mesh: /tmp/cc13/data/flightgear/watercraft/fg_watercraft_trawler.ac
+    mesh: /tmp/ccA/data/flightgear/watercraft/fg_watercraft_trawler.ac
     up_axis: y
     size: 150
     scale: 1
   - id: fg_watercraft_freighter
     class: watercraft
     source: flightgear
-    mesh: /tmp/cc13/data/flightgear/watercraft/fg_watercraft_freighter.ac
+    mesh: /tmp/ccA/data/flightgear/watercraft/fg_watercraft_freighter.ac
     up_axis: y
     size: 150
     scale: 1
   - id: tower_000
     class: tower
     source: procedural
-    mesh: /tmp/cc13/data/procedural/tower_000.obj
+    mesh: /tmp/ccA/data/procedural/tower_000.obj
     up_axis: z
     size: 40
     scale: 1
   - id: tower_001
     class: tower
     source: procedural
-    mesh: /tmp/cc13/data/procedural/tower_001.obj
+    mesh: /tmp/ccA/data/procedural/tower_001.obj
     up_axis: z
     size: 40
     scale: 1
-commit: d4329b74689a
+commit: 6369a6445e24
