@@ -57,11 +57,12 @@ struct CandidateViewConfig {
   double cap_height_of_d_max = 0.6;
   double cap_radius_of_d_max = 0.6;
   double cap_step_deg = 60.0;
-  // Rings and cap within the camera's reach (paper, pitched, pitched_cap): a ring's radius at
-  // most the footprint's horizontal radius (from the centre) + within_range_of_range x the
-  // camera's max range, the cap at most that far above the top. The paper's rings at 1.2-1.5
-  // d_max assume a camera that reaches any distance; around a 40 m tower whose prediction goes on
-  // upward (d_max 25 m) a 25 m camera on them sees nothing. 0: no bound (the paper).
+  // Rings and cap within the camera's reach (the rings of paper, pitched and pitched_cap, the cap
+  // of pitched_cap and ellipse_cap): a ring's radius at most the footprint's horizontal radius
+  // (from the centre) + within_range_of_range x the camera's max range, the cap at most that far
+  // above the top. The paper's rings at 1.2-1.5 d_max assume a camera that reaches any distance;
+  // around a 40 m tower whose prediction goes on upward (d_max 25 m) a 25 m camera on them sees
+  // nothing. 0: no bound (the paper).
   double within_range_of_range = 0.0;
   // Ellipse rings (ellipse_cap): footprint half-extents plus standoff_of_d_max * d_max; ring
   // heights from `rings` (their radius factors are not used).
