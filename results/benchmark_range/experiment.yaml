@@ -25,70 +25,71 @@ objects_resolved:
   - id: airplane_000
     class: airplane
     source: procedural
-    mesh: /work/main/data/procedural/airplane_000.obj
+    mesh: /tmp/ccA/data/procedural/airplane_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: rocket_000
     class: rocket
     source: procedural
-    mesh: /work/main/data/procedural/rocket_000.obj
+    mesh: /tmp/ccA/data/procedural/rocket_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: tower_000
     class: tower
     source: procedural
-    mesh: /work/main/data/procedural/tower_000.obj
+    mesh: /tmp/ccA/data/procedural/tower_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: train_000
     class: train
     source: procedural
-    mesh: /work/main/data/procedural/train_000.obj
+    mesh: /tmp/ccA/data/procedural/train_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: watercraft_000
     class: watercraft
     source: procedural
-    mesh: /work/main/data/procedural/watercraft_000.obj
+    mesh: /tmp/ccA/data/procedural/watercraft_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: fg_airplane_a320
     class: airplane
     source: flightgear
-    mesh: /work/main/data/flightgear/airplane/fg_airplane_a320.ac
+    mesh: /tmp/ccA/data/flightgear/airplane/fg_airplane_a320.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_rocket_rocket
     class: rocket
     source: flightgear
-    mesh: /work/main/data/flightgear/rocket/fg_rocket_rocket.ac
+    mesh: /tmp/ccA/data/flightgear/rocket/fg_rocket_rocket.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_tower_coolingtower
     class: tower
     source: flightgear
-    mesh: /work/main/data/flightgear/tower/fg_tower_coolingtower.ac
+    mesh: /tmp/ccA/data/flightgear/tower/fg_tower_coolingtower.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_train_locomotive_a4
     class: train
     source: flightgear
-    mesh: /work/main/data/flightgear/train/fg_train_locomotive_a4.ac
+    mesh: /tmp/ccA/data/flightgear/train/fg_train_locomotive_a4.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_watercraft_trawler
     class: watercraft
     source: flightgear
-    mesh: /work/main/data/flightgear/watercraft/fg_watercraft_trawler.ac
+    mesh: /tmp/ccA/data/flightgear/watercraft/fg_watercraft_trawler.ac
     up_axis: y
     size: 20
     scale: 1
+commit: 8a2bfbff95de
