@@ -44,6 +44,22 @@ CandidateViewConfig spaceOf(const std::string& type) {
   c.type = type;
   return c;
 }
+
+// Surface samples of the box [lo, hi], each on a face moved 5 cm out of it, so that a face does
+// not hide its own samples.
+PointCloud samplesJustOutside(const TriangleMesh& box, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int n,
+                              int seed) {
+  PointCloud out;
+  for (const auto& p : sampleSurface(box, n, seed)) {
+    Eigen::Vector3f q = p;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(p[i] - lo[i]) < 1e-3) q[i] -= 0.05f;
+      if (std::abs(p[i] - hi[i]) < 1e-3) q[i] += 0.05f;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
 }  // namespace
 
 TEST(ViewSpaces, PitchedCameraProjectionRoundTrip) {
@@ -233,15 +249,9 @@ TEST(ViewSpaces, StandoffViewsSeeATallTowerFromWithinRange) {
   RayCaster rc;
   rc.addMesh(tower, Label::kTarget);
   rc.commit();
-  PointCloud faces;  // just outside the faces, so that a face does not hide its own samples
-  for (const auto& p : sampleSurface(tower, 20000, 11)) {
-    Eigen::Vector3f q = p;
-    for (int i = 0; i < 3; ++i) {
-      if (std::abs(p[i] - lo[i]) < 1e-3) q[i] -= 0.05f;
-      if (std::abs(p[i] - hi[i]) < 1e-3) q[i] += 0.05f;
-    }
+  PointCloud faces;
+  for (const auto& q : samplesJustOutside(tower, lo, hi, 20000, 11))
     if (q.z() > 0.0f) faces.push_back(q);  // the bottom face lies on the ground
-  }
   const PointCloud surface = sampleSurface(tower, 8000, 12);
   const CameraModel cam = CameraModel::fromHorizontalFov(640, 480, M_PI / 2, 0.2, 80.0);
   NbvPlannerConfig pc;
@@ -369,15 +379,9 @@ TEST(ViewSpaces, RingsAndCapStayWithinTheCamerasReach) {
   RayCaster rc;
   rc.addMesh(tower, Label::kTarget);
   rc.commit();
-  PointCloud faces;  // just outside the side faces
-  for (const auto& p : sampleSurface(tower, 8000, 21)) {
-    Eigen::Vector3f q = p;
-    for (int i = 0; i < 2; ++i) {
-      if (std::abs(p[i] - lo[i]) < 1e-3) q[i] -= 0.05f;
-      if (std::abs(p[i] - hi[i]) < 1e-3) q[i] += 0.05f;
-    }
-    if (q.z() > 1e-3f && q.z() < 60.f - 1e-3f) faces.push_back(q);
-  }
+  PointCloud faces;  // the side faces
+  for (const auto& q : samplesJustOutside(tower, lo, hi, 8000, 21))
+    if (q.z() > 0.0f && q.z() < 60.0f) faces.push_back(q);
   const PointCloud surface = sampleSurface(tower, 4000, 22);
   NbvPlannerConfig pc;
   pc.camera.max_range = 25.0;
