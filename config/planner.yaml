@@ -37,8 +37,16 @@ planner:
     # rings never do. Chosen on the development objects (results/benchmark_stop, pc_tau95: coverage
     # at 1% 0.903 against 0.874 for frontier's pitched view sphere at 2 robots, no more distance;
     # results/benchmark_view_spaces: 0.938 against 0.911 for the paper's rings). Profile paper:
-    # the paper's yaw-only rings.
-    type: pitched_cap     # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour (candidate_views.h)
+    # the paper's yaw-only rings. pitched_cap_or_contour: pitched_cap, but standoff_contour where
+    # its innermost ring would stand more than contour_beyond_range x the camera's range off the
+    # footprint's sides (a 150 m hull seen by a 25 m camera: results/benchmark_hard); with the
+    # standard scene's 80 m camera round 20 m objects it is pitched_cap, view for view.
+    type: pitched_cap_or_contour  # paper (yaw-only rings) | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour |
+                          # pitched_cap_or_contour (candidate_views.h)
+    contour_beyond_range: 1.0
+    standoff_of_d_max: 0.6  # the contour's stand-off: 0.6 d_max, at most standoff_of_range x the camera's range,
+    standoff_of_range: 0.5  # views sharing `overlap` of their image
+    overlap: 0.3
     step_deg: 30.0
     rings: [[0.0, 1.5], [0.25, 1.2], [-0.25, 1.2]]   # [height offset / z-range, radius / d_max]
     cap_height_of_d_max: 0.6  # the cap ring this x d_max above the predicted top, radius 0.6 d_max

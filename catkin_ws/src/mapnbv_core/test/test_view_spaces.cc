@@ -189,7 +189,8 @@ TEST(ViewSpaces, PaperSpaceIsUnchangedAndTypesAreChecked) {
   EXPECT_TRUE(std::any_of(pitched.begin(), pitched.end(), [](const CandidateView& v) { return v.pitch > 0.05; }));
   EXPECT_THROW(generateCandidateViews(surface, spaceOf("pitched-cap")), InputError);
   const auto types = viewSpaceTypes();
-  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap", "standoff", "standoff_contour"})
+  for (const char* t : {"paper", "pitched", "pitched_cap", "ellipse_cap", "standoff", "standoff_contour",
+                        "pitched_cap_or_contour"})
     EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
 }
 
@@ -403,4 +404,51 @@ TEST(ViewSpaces, RingsAndCapStayWithinTheCamerasReach) {
   for (const auto& v : far) far_out = std::max(far_out, v.position.head<2>().norm());
   EXPECT_GT(far_out, 44.0);  // 1.5 d_max, d_max ~30.5 m
   EXPECT_GT(fractionSeen(rc, cam, planner, near, faces), fractionSeen(rc, cam, planner, far, faces) + 0.2);
+}
+
+// A 150 x 16 m hull with a 25 m camera: pitched_cap's rings, even within the reach bound, stand
+// ~80 m off its sides, so pitched_cap_or_contour plans on the contour there and sees the sides;
+// a 20 m object, or the same hull seen by a 200 m camera, keeps pitched_cap's views exactly.
+TEST(ViewSpaces, PitchedCapOrContourTakesTheContourWhereTheRingsAreOutOfReach) {
+  const Eigen::Vector3d lo(-75, -8, 0), hi(75, 8, 12);
+  const TriangleMesh hull = test::box(lo.cast<float>(), hi.cast<float>());
+  RayCaster rc;
+  rc.addMesh(hull, Label::kTarget);
+  rc.commit();
+  PointCloud sides;  // the long sides
+  for (const auto& q : samplesJustOutside(hull, lo, hi, 20000, 41))
+    if (std::abs(std::abs(q.y()) - 8.05f) < 1e-3f && q.z() > 0.0f && q.z() < 12.0f) sides.push_back(q);
+  ASSERT_GT(sides.size(), 1000u);
+  const PointCloud surface = sampleSurface(hull, 6000, 42);
+  auto space = [](const std::string& type, double range) {
+    CameraConfig camera;
+    camera.max_range = range;
+    CandidateViewConfig c = spaceOf(type);
+    c.within_range_of_range = 0.6;
+    c.forCamera(camera);
+    return c;
+  };
+  auto same = [](const std::vector<CandidateView>& a, const std::vector<CandidateView>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].position != b[i].position || a[i].yaw != b[i].yaw || a[i].pitch != b[i].pitch) return false;
+    return true;
+  };
+  const auto chosen = generateCandidateViews(surface, space("pitched_cap_or_contour", 25.0));
+  const auto rings = generateCandidateViews(surface, space("pitched_cap", 25.0));
+  EXPECT_TRUE(same(chosen, generateCandidateViews(surface, space("standoff_contour", 25.0))));
+  EXPECT_FALSE(same(chosen, rings));
+  NbvPlannerConfig pc;
+  pc.camera.max_range = 25.0;
+  const NbvPlanner planner(pc);
+  const CameraModel cam = CameraModel::fromConfig(pc.camera);
+  const double seen_rings = fractionSeen(rc, cam, planner, rings, sides);
+  const double seen_chosen = fractionSeen(rc, cam, planner, chosen, sides);
+  EXPECT_GT(seen_chosen, seen_rings + 0.3) << "rings " << seen_rings << ", chosen " << seen_chosen;
+  // Within reach: pitched_cap's views, view for view.
+  EXPECT_TRUE(same(generateCandidateViews(surface, space("pitched_cap_or_contour", 200.0)),
+                   generateCandidateViews(surface, space("pitched_cap", 200.0))));
+  const PointCloud small = sampleSurface(test::box({-10, -3, 0}, {10, 3, 5}), 3000, 43);
+  EXPECT_TRUE(same(generateCandidateViews(small, space("pitched_cap_or_contour", 80.0)),
+                   generateCandidateViews(small, space("pitched_cap", 80.0))));
 }

@@ -3,7 +3,7 @@
 // same coverage threshold as the evaluation), and the greedy cover curve: the coverage after the
 // best 1, 2, 4, ... views. No strategy on that view space can do better.
 //   mapnbv_view_space_ceiling [--scene config/default_scene.yaml] [--mesh FILE --up-axis z --size 20]
-//       [--view-spaces paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched]
+//       [--view-spaces paper,pitched,pitched_cap,ellipse_cap,pitched_cap_or_contour,frontier_sphere,frontier_sphere_pitched]
 //       [--csv OUT.csv]
 // View spaces: the candidate view spaces by `candidates.type` (candidate_views.h), and the
 // frontier baseline's view spheres: `frontier_sphere` (its defaults: yaw-only rings at -15, 0 and
@@ -30,7 +30,7 @@ using namespace mapnbv;
 namespace {
 const char* kUsage =
     "usage: mapnbv_view_space_ceiling [--scene config/default_scene.yaml] [--mesh FILE --up-axis z --size 20]\n"
-    "  [--view-spaces paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched]\n"
+    "  [--view-spaces paper,pitched,pitched_cap,ellipse_cap,pitched_cap_or_contour,frontier_sphere,frontier_sphere_pitched]\n"
     "  [--csv OUT.csv]\n"
     "The coverage all candidate views of a view space can reach with the ground truth as prediction,\n"
     "and the greedy cover curve (prints figures).\n";
@@ -75,7 +75,7 @@ std::vector<int> covered(const PointCloud& gt, const PointCloud& cloud, double r
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene = MAPNBV_CONFIG_DIR "/default_scene.yaml", mesh, up_axis, spaces = "paper,pitched,pitched_cap,ellipse_cap,frontier_sphere,frontier_sphere_pitched", csv_path;
+  std::string scene = MAPNBV_CONFIG_DIR "/default_scene.yaml", mesh, up_axis, spaces = "paper,pitched,pitched_cap,ellipse_cap,pitched_cap_or_contour,frontier_sphere,frontier_sphere_pitched", csv_path;
   double size = -1.0;
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {

@@ -35,6 +35,8 @@ CandidateViewConfig CandidateViewConfig::fromConfig(ConfigReader& r) {
   r.get("cap_step_deg", &c.cap_step_deg);
   r.get("within_range_of_range", &c.within_range_of_range);
   r.checkRange("within_range_of_range", c.within_range_of_range, 0.0, 1.0);
+  r.get("contour_beyond_range", &c.contour_beyond_range);
+  r.checkPositive("contour_beyond_range", c.contour_beyond_range);
   r.get("standoff_of_d_max", &c.standoff_of_d_max);
   r.get("standoff_of_range", &c.standoff_of_range);
   r.get("overlap", &c.overlap);
@@ -423,6 +425,30 @@ class StandoffContourViewSpace : public StandoffViewSpace {
   }
 };
 
+// pitched_cap while its rings stand within the camera's reach of the footprint's sides,
+// standoff_contour where they would not: round a 150 m hull the rings (centred, circular) stand
+// 60-80 m off its sides, beyond a 25 m camera, and the team sees nothing from them
+// (results/benchmark_hard/ANALYSIS.md). The test is on the object frame alone, so every robot
+// and every round decides it afresh from its own prediction.
+class PitchedCapOrContourViewSpace : public ViewSpace {
+ public:
+  explicit PitchedCapOrContourViewSpace(const CandidateViewConfig& c) : ViewSpace(c), near_(c), far_(c) {}
+  std::vector<CandidateView> generate(const ObjectFrame& f) const override {
+    return ringsOutOfReach(f) ? far_.generate(f) : near_.generate(f);
+  }
+
+ private:
+  // The innermost ring's distance from the footprint's sides (its minor half-extent): what the
+  // nearest ring views have to see across.
+  bool ringsOutOfReach(const ObjectFrame& f) const {
+    double innermost = std::numeric_limits<double>::infinity();
+    for (const auto& ring : c_.rings) innermost = std::min(innermost, withinReach(ring.radius_of_d_max * f.d_max, f.r_horizontal));
+    return innermost - f.half_minor > c_.contour_beyond_range * c_.camera_max_range;
+  }
+  PitchedCapViewSpace near_;
+  StandoffContourViewSpace far_;
+};
+
 }  // namespace
 
 MAPNBV_REGISTER(ViewSpace, PaperViewSpace, "paper");
@@ -431,6 +457,7 @@ MAPNBV_REGISTER(ViewSpace, PitchedCapViewSpace, "pitched_cap");
 MAPNBV_REGISTER(ViewSpace, EllipseCapViewSpace, "ellipse_cap");
 MAPNBV_REGISTER(ViewSpace, StandoffViewSpace, "standoff");
 MAPNBV_REGISTER(ViewSpace, StandoffContourViewSpace, "standoff_contour");
+MAPNBV_REGISTER(ViewSpace, PitchedCapOrContourViewSpace, "pitched_cap_or_contour");
 
 std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
 

@@ -22,6 +22,9 @@
 //                around the whole footprint's extents: a fuselage between wings and tail, or a
 //                hull under wide rigging, is seen from the stand-off; each view faces its
 //                nearest point
+//   pitched_cap_or_contour  pitched_cap, unless its innermost ring would stand farther than
+//                contour_beyond_range x the camera's range from the footprint's sides (a long
+//                hull or train seen by a short camera): then standoff_contour
 // Views below the ground (ground_height + min_height) or closer than safety_distance to a
 // predicted point are discarded (both off in the paper's setup), and so are views inside an
 // obstacle: within obstacle_clearance of an occupied cell of the scene OctoMap, when one is given
@@ -49,7 +52,8 @@ struct CandidateRing {
 };
 
 struct CandidateViewConfig {
-  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour
+  std::string type = "paper";  // paper | pitched | pitched_cap | ellipse_cap | standoff | standoff_contour |
+                               // pitched_cap_or_contour
   std::vector<CandidateRing> rings = {{0.0, 1.5}, {0.25, 1.2}, {-0.25, 1.2}};
   double step_deg = 30.0;
   // Cap (pitched_cap, ellipse_cap): a ring cap_height_of_d_max * d_max above the object's top
@@ -64,6 +68,10 @@ struct CandidateViewConfig {
   // around a 40 m tower whose prediction goes on upward (d_max 25 m) a 25 m camera on them sees
   // nothing. 0: no bound (the paper).
   double within_range_of_range = 0.0;
+  // pitched_cap_or_contour: the contour once the innermost ring's radius less the footprint's
+  // minor half-extent exceeds this x the camera's max range (1: its nearest views would see
+  // nothing of the object's sides).
+  double contour_beyond_range = 1.0;
   // Ellipse rings (ellipse_cap): footprint half-extents plus standoff_of_d_max * d_max; ring
   // heights from `rings` (their radius factors are not used).
   double standoff_of_d_max = 0.6;
