@@ -9,7 +9,9 @@
 // frontier baseline's view spheres: `frontier_sphere` (its defaults: yaw-only rings at -15, 0 and
 // 15 degrees) and `frontier_sphere_pitched` (pitched to the centre, rings at -15, 0, 15, 45 and
 // 70 degrees, as config/benchmark_view_spaces.yaml). Views and renders use the scene's camera
-// (range, field of view, pitch) and its obstacles occlude.
+// (range, field of view, pitch) and its obstacles occlude. The rings keep within the camera's
+// reach as the planner's do (within_range_of_range and contour_beyond_range of
+// config/planner.yaml); the other keys are the view space's own defaults.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +22,7 @@
 #include "mapnbv/common/command_line.h"
 #include "mapnbv/common/errors.h"
 #include "mapnbv/common/transforms.h"
+#include "mapnbv/evaluation/mission_runner.h"
 #include "mapnbv/planning/frontier.h"
 #include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/sensing/depth_segmentation.h"
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
     if (!mesh.empty()) sc.scene.target.mesh = mesh;
     if (!up_axis.empty()) sc.scene.target.placement.up_axis = up_axis;
     if (size > 0) sc.scene.target.placement.size = size;
+    const CandidateViewConfig planner_views = MissionConfig::fromConfigDir(scene, MAPNBV_CONFIG_DIR).strategy.planner.candidates;
     const Simulator sim(sc);
     const PointCloud& gt = sim.scene().groundTruth();
     const double object_size = sim.scene().targetSize();
@@ -128,6 +132,8 @@ int main(int argc, char** argv) {
                                                 "' (known: the candidates types, frontier_sphere, frontier_sphere_pitched)");
         CandidateViewConfig vc;
         vc.type = type;
+        vc.within_range_of_range = planner_views.within_range_of_range;
+        vc.contour_beyond_range = planner_views.contour_beyond_range;
         vc.ground_height = sc.scene.ground_plane.height;
         vc.min_height = sc.scene.ground_plane.enabled ? 0.5 : -1e9;
         vc.forCamera(sc.camera);  // the standoff tiling's range and footprint are the scene camera's
@@ -168,6 +174,9 @@ int main(int argc, char** argv) {
       for (size_t k = 0; csv.is_open() && k < curve.size(); ++k)
         csv << sc.scene.target.mesh << "," << type << "," << views.size() << "," << ceiling << "," << k + 1 << ","
             << curve[k] << "\n";
+      // A view space that sees nothing (a 150 m ship, a 25 m camera, the frontier's sphere) has a
+      // ceiling too: 0, after 0 views.
+      if (csv.is_open() && curve.empty()) csv << sc.scene.target.mesh << "," << type << "," << views.size() << ",0,0,0\n";
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mapnbv_view_space_ceiling: %s\n", e.what());
