@@ -442,6 +442,41 @@ TEST(PathPlanner, ATotalSearchBudgetEndsFurtherSearches) {
   EXPECT_NEAR(straight->length, 2.0, 1e-9);
 }
 
+// A robot in a closed 1.6 m box (its walls seen from inside): the first search cannot take a
+// step from the start, and the planner refuses the other goals from there without searching
+// (each would spend its whole budget); from outside, the same planner still plans, and a goal
+// inside the box does not mark the start outside as boxed in.
+TEST(PathPlanner, ABoxedInStartIsSearchedOnce) {
+  SceneOccupancy occ(0.2);
+  const Eigen::Vector3d inside(0, 0, 3);
+  PointCloud walls;
+  for (double u = -0.8; u <= 0.8 + 1e-9; u += 0.1)
+    for (double v = -0.8; v <= 0.8 + 1e-9; v += 0.1)
+      for (double w : {-0.8, 0.8}) {
+        walls.emplace_back(w, u, 3 + v);
+        walls.emplace_back(u, w, 3 + v);
+        walls.emplace_back(u, v, 3 + w);
+      }
+  occ.insertScan(inside, walls);
+  PathPlannerConfig cfg;
+  cfg.robot_radius = 0.5;
+  cfg.unknown_margin = 0.0;
+  cfg.bounds_margin = 10.0;
+  cfg.max_iterations = 2000;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, 2), Eigen::Vector3d(1, 1, 4));
+  const PathPlanner planner(occ, box, cfg);
+  ASSERT_TRUE(planner.isFree(inside));
+  const std::vector<Eigen::Vector3d> goals = {{6, 0, 3}, {0, 6, 3}, {-6, 0, 3}, {0, 0, 9}};
+  for (const auto& g : goals) EXPECT_FALSE(planner.plan(inside, g).has_value());
+  EXPECT_EQ(planner.boxedIn(), 3);
+  const Eigen::Vector3d outside(6, 0, 3);
+  EXPECT_TRUE(planner.plan(outside, Eigen::Vector3d(0, 6, 3)).has_value());  // a search round the box
+  const PathPlanner other(occ, box, cfg);
+  EXPECT_FALSE(other.plan(outside, inside).has_value());  // the goal is boxed in, not the start
+  EXPECT_TRUE(other.plan(outside, Eigen::Vector3d(-6, 0, 3)).has_value());
+  EXPECT_EQ(other.boxedIn(), 0);
+}
+
 // Edges are checked at half the map's cells, not every check_resolution: on a coarse map (1 m
 // cells, a wall one cell thick) the half-cell step still stops at the wall, and the paths it
 // plans are free at a 0.1 m step too.

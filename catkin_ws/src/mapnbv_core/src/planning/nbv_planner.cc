@@ -80,6 +80,8 @@ std::string NbvDecision::describe() const {
   }
   s << " (" << candidates.size() << " candidates, " << paths_planned << " paths planned, " << planning_ms << " ms)";
   if (!fallback.empty()) s << "; on the fallback prediction: " << fallback;
+  if (path_boxed_in > 0)
+    s << "; boxed in: no path search could leave the robot's position (" << path_boxed_in << " views not searched)";
   if (continued_points > 0) s << "; planned with the object going on past a cut-off edge (" << continued_points << " points)";
   return s.str();
 }
@@ -355,6 +357,7 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
       f.fallback = why + std::string(" on the prediction; planned on ") + config_.fallback + " of the observation";
       f.paths_planned += d.paths_planned;
       f.path_timeouts += d.path_timeouts;
+      f.path_boxed_in += d.path_boxed_in;
       d = std::move(f);
     }
   }
@@ -383,16 +386,17 @@ NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vect
   std::unique_ptr<PathPlanner> planner;  // made when a query is not looked up
   const bool use_paths = config_.distance == "path";
   if (use_paths && !occupancy) throw InputError("occupancy", "path distances need the scene OctoMap");
-  int looked_up_timeouts = 0;
+  int looked_up_timeouts = 0, looked_up_boxed_in = 0;
   auto pathTo = [&](int k) -> std::optional<PlannedPath> {
     if (!record && k < static_cast<int>(prepared.paths.size()) && prepared.paths[k].known) {
       looked_up_timeouts += prepared.paths[k].timed_out ? 1 : 0;
+      looked_up_boxed_in += prepared.paths[k].boxed_in ? 1 : 0;
       return prepared.paths[k].path;
     }
     if (!planner) planner = std::make_unique<PathPlanner>(*occupancy, prepared.predicted_box, config_.path, prepared.views_box);
-    const int timeouts_before = planner->timeouts();
+    const int timeouts_before = planner->timeouts(), boxed_before = planner->boxedIn();
     auto path = planner->plan(here, d.candidates[k].view.position);
-    if (record) (*record)[k] = {true, path, planner->timeouts() > timeouts_before};
+    if (record) (*record)[k] = {true, path, planner->timeouts() > timeouts_before, planner->boxedIn() > boxed_before};
     return path;
   };
 
@@ -444,6 +448,7 @@ NbvDecision NbvPlanner::select(const PreparedDecision& prepared, const std::vect
     // Everything above the threshold is unreachable: threshold again over the rest.
   }
   d.path_timeouts = looked_up_timeouts + (planner ? planner->timeouts() : 0);
+  d.path_boxed_in = looked_up_boxed_in + (planner ? planner->boxedIn() : 0);
   return d;
 }
 

@@ -141,6 +141,13 @@ class SeededSampler : public ob::RealVectorStateSampler {
   }
 };
 
+// RRT-Connect that tells how far its start tree grew (protected in OMPL).
+class StartTreeRRTConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+  std::size_t startTreeSize() const { return tStart_ ? tStart_->size() : 0; }
+};
+
 class SeededSimplifier : public og::PathSimplifier {
  public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::PathSimplifier(si) {
@@ -187,6 +194,10 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
     ++timeouts_;
     return std::nullopt;
   }
+  if (boxed_start_ && (*boxed_start_ - start).norm() < 1e-9) {
+    ++boxed_in_;
+    return std::nullopt;
+  }
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds b(3);
@@ -214,7 +225,7 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(s, g);
-  og::RRTConnect rrt(si);
+  StartTreeRRTConnect rrt(si);
   rrt.setProblemDefinition(pdef);
   rrt.setRange(std::max(config_.robot_radius * 4, extent / 20));
   rrt.setup();
@@ -234,6 +245,7 @@ std::optional<PlannedPath> PathPlanner::plan(const Eigen::Vector3d& start, const
   spent_ += threadCpuSeconds() - t0;
   if (!solved) {
     if (out_of_time) ++timeouts_;
+    if (rrt.startTreeSize() <= 1) boxed_start_ = start;  // not one step from the start: boxed in
     return std::nullopt;
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();

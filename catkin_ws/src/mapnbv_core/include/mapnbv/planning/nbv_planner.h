@@ -134,6 +134,7 @@ struct NbvDecision {
   double planning_ms = 0.0;
   int paths_planned = 0;
   int path_timeouts = 0;  // path queries cut by the planner's CPU-time cap (path_planner.max_time)
+  int path_boxed_in = 0;  // path queries refused: no search could take a step from here (PathPlanner::boxedIn)
   double prepare_ms = 0.0;  // of planning_ms: before the claims (visibility of every candidate)
   double select_ms = 0.0;   // of planning_ms: after the claims (what a round waits for in ID order)
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
@@ -149,6 +150,7 @@ struct PathQuery {
   bool known = false;
   std::optional<PlannedPath> path;  // nullopt: unreachable
   bool timed_out = false;           // cut by path_planner.max_time
+  bool boxed_in = false;            // refused: an earlier search could not leave the start
 };
 
 // What a robot computes before its lower IDs' claims arrive (NbvPlanner::prepare).

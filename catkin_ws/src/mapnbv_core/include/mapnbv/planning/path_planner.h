@@ -59,6 +59,12 @@ class PathPlanner {
   // Queries that the CPU-time cap (max_time) ended before max_iterations: a slower CPU can turn
   // a reachable view into an unreachable one there, so the planners count and report them.
   int timeouts() const { return timeouts_; }
+  // Queries refused without a search because an earlier search from the same start could not
+  // take one step from it (its start tree never grew: the robot sits in a pocket of free space,
+  // typically the cells around it that count as free only because it occupies them, boxed in
+  // by unknown space). Every search from there would spend its whole budget for nothing; a
+  // robot with ~100 candidate views would spend 100 x max_time.
+  int boxedIn() const { return boxed_in_; }
   // Metres between collision checks along an edge (check_resolution, check_resolution_of_map).
   double checkStep() const { return check_step_; }
 
@@ -70,6 +76,8 @@ class PathPlanner {
   double check_step_;
   mutable int timeouts_ = 0;
   mutable double spent_ = 0.0;  // CPU seconds of searches so far (max_total_time)
+  mutable std::optional<Eigen::Vector3d> boxed_start_;  // a start no search could leave
+  mutable int boxed_in_ = 0;
 };
 
 double pathLength(const std::vector<Eigen::Vector3d>& waypoints);
