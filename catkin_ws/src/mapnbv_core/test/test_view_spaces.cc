@@ -434,7 +434,9 @@ TEST(ViewSpaces, PitchedCapOrContourTakesTheContourWhereTheRingsAreOutOfReach) {
       if (a[i].position != b[i].position || a[i].yaw != b[i].yaw || a[i].pitch != b[i].pitch) return false;
     return true;
   };
-  const auto chosen = generateCandidateViews(surface, space("pitched_cap_or_contour", 25.0));
+  std::string placed_by;
+  const auto chosen = generateCandidateViews(surface, space("pitched_cap_or_contour", 25.0), nullptr, &placed_by);
+  EXPECT_EQ(placed_by, "standoff_contour");
   const auto rings = generateCandidateViews(surface, space("pitched_cap", 25.0));
   EXPECT_TRUE(same(chosen, generateCandidateViews(surface, space("standoff_contour", 25.0))));
   EXPECT_FALSE(same(chosen, rings));
@@ -446,8 +448,23 @@ TEST(ViewSpaces, PitchedCapOrContourTakesTheContourWhereTheRingsAreOutOfReach) {
   const double seen_chosen = fractionSeen(rc, cam, planner, chosen, sides);
   EXPECT_GT(seen_chosen, seen_rings + 0.3) << "rings " << seen_rings << ", chosen " << seen_chosen;
   // Within reach: pitched_cap's views, view for view.
-  EXPECT_TRUE(same(generateCandidateViews(surface, space("pitched_cap_or_contour", 200.0)),
+  EXPECT_TRUE(same(generateCandidateViews(surface, space("pitched_cap_or_contour", 200.0), nullptr, &placed_by),
                    generateCandidateViews(surface, space("pitched_cap", 200.0))));
+  EXPECT_EQ(placed_by, "pitched_cap_or_contour");
+  // The planner says so: the decision's description names the view space that placed its views.
+  for (double range : {25.0, 200.0}) {
+    NbvPlannerConfig cfg;
+    cfg.camera.max_range = range;
+    cfg.distance = "euclidean";
+    cfg.candidates = space("pitched_cap_or_contour", range);
+    PointCloud observed;  // the bow
+    for (const auto& p : surface)
+      if (p.x() > 60.0f) observed.push_back(p);
+    const NbvDecision d = NbvPlanner(cfg).decide(poseFromXYZYaw(Eigen::Vector3d(90, 0, 6), M_PI, 0.0), observed, surface,
+                                                 nullptr, {});
+    EXPECT_EQ(d.view_space_switched, range < 100.0) << range;
+    EXPECT_EQ(d.describe().find("views on standoff_contour") != std::string::npos, range < 100.0) << d.describe();
+  }
   const PointCloud small = sampleSurface(test::box({-10, -3, 0}, {10, 3, 5}), 3000, 43);
   EXPECT_TRUE(same(generateCandidateViews(small, space("pitched_cap_or_contour", 80.0)),
                    generateCandidateViews(small, space("pitched_cap", 80.0))));

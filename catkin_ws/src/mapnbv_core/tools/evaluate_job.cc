@@ -146,9 +146,10 @@ int runJob(const std::string& job_path) {
       flown_now[r.robot] = r.distance_flown;
       double team_flown = 0.0;
       for (const auto& kv : flown_now) team_flown += kv.second;
-      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %6.0f ms\n",
+      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %6.0f ms%s%s%s%s\n",
                   r.round, r.robot, r.status.c_str(), r.robot_points, r.team.points_seen, r.team.coverage, r.team.cd_l2,
-                  r.distance_flown, r.planning_ms);
+                  r.distance_flown, r.planning_ms, r.view_space.empty() ? "" : "  views: ", r.view_space.c_str(),
+                  r.fallback.empty() ? "" : "  fallback: ", r.fallback.c_str());
       std::fflush(stdout);
       rounds << prefix << "," << r.robot << "," << r.round << "," << r.status << "," << r.robot_points << ","
              << r.team.points_seen << "," << r.team.cd_l2 << "," << r.team.coverage << "," << r.distance_flown << ","

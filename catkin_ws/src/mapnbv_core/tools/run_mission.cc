@@ -79,9 +79,10 @@ int main(int argc, char** argv) {
              "distance_flown,planning_ms,gain,max_gain,view_index,subgraph_size,view_x,view_y,view_z\n";
     }
     const auto records = runner.run([&](const RoundRecord& r) {
-      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %5.0f ms%s%s\n",
+      std::printf("[round %2d] robot %d %-22s robot points %6zu  team points %6zu  coverage %.3f  CD-l2 %.5f  flown %6.1f m  %5.0f ms%s%s%s%s\n",
                   r.round, r.robot, r.status.c_str(), r.robot_points, r.team.points_seen, r.team.coverage, r.team.cd_l2,
-                  r.distance_flown, r.planning_ms, r.fallback.empty() ? "" : "  fallback: ", r.fallback.c_str());
+                  r.distance_flown, r.planning_ms, r.view_space.empty() ? "" : "  views: ", r.view_space.c_str(),
+                  r.fallback.empty() ? "" : "  fallback: ", r.fallback.c_str());
       std::fflush(stdout);
       if (csv.is_open())
         csv << r.robot << "," << r.round << "," << r.status << "," << r.robot_points << "," << r.team.points_seen << ","

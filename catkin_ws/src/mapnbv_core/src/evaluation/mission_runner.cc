@@ -259,6 +259,7 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
         rec.assignment_optimal = result.optimal;
         rec.max_gain = p.max_gain;
         rec.fallback = p.fallback;
+        rec.view_space = p.view_space;
         if (p.claimed_voxels > 0) bytes_sent_[p.robot] += claimBytes(p.claimed_voxels);
         if (trace_) trace_->plan(round, p);
         if (p.chosen()) {

@@ -145,6 +145,8 @@ class ViewSpace {
   explicit ViewSpace(const CandidateViewConfig& c) : c_(c) {}
   virtual ~ViewSpace() = default;
   virtual std::vector<CandidateView> generate(const ObjectFrame& f) const = 0;
+  // The view space whose views generate(f) returns: its own type, unless it hands over to another.
+  virtual std::string placedBy(const ObjectFrame&) const { return c_.type; }
 
  protected:
   int steps(double step_deg) const { return std::max(1, static_cast<int>(std::lround(360.0 / step_deg))); }
@@ -436,6 +438,9 @@ class PitchedCapOrContourViewSpace : public ViewSpace {
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
     return ringsOutOfReach(f) ? far_.generate(f) : near_.generate(f);
   }
+  std::string placedBy(const ObjectFrame& f) const override {
+    return ringsOutOfReach(f) ? "standoff_contour" : c_.type;
+  }
 
  private:
   // The innermost ring's distance from the footprint's sides (its minor half-extent): what the
@@ -462,10 +467,11 @@ MAPNBV_REGISTER(ViewSpace, PitchedCapOrContourViewSpace, "pitched_cap_or_contour
 std::vector<std::string> viewSpaceTypes() { return Registry<ViewSpace>::types(); }
 
 std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config,
-                                                  const SceneOccupancy* obstacles) {
+                                                  const SceneOccupancy* obstacles, std::string* placed_by) {
   if (predicted.empty()) throw InputError("predicted cloud", "is empty: no candidate views can be placed");
   const ObjectFrame frame = objectFrame(predicted, config.extent_percentile);
   const auto space = Registry<ViewSpace>::create(config.type, config, "candidates.type");
+  if (placed_by) *placed_by = space->placedBy(frame);
   std::vector<CandidateView> all = space->generate(frame), kept;
   kept.reserve(all.size());
   const double safety2 = config.safety_distance * config.safety_distance;

@@ -82,6 +82,7 @@ std::string NbvDecision::describe() const {
   if (!fallback.empty()) s << "; on the fallback prediction: " << fallback;
   if (path_boxed_in > 0)
     s << "; boxed in: no path search could leave the robot's position (" << path_boxed_in << " views not searched)";
+  if (view_space_switched) s << "; views on " << view_space << " (the configured rings would stand beyond the camera's range)";
   if (continued_points > 0) s << "; planned with the object going on past a cut-off edge (" << continued_points << " points)";
   return s.str();
 }
@@ -283,7 +284,7 @@ PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, co
     p.continued_points = past.size();
   }
   const PointCloud& predicted = p.continued_points > 0 ? continued : predicted_in;
-  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy);
+  const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy, &p.view_space);
   p.candidates = visibleUnobserved(views, observed, predicted, occupancy,
                                    config_.min_gain_ratio > 0.0 ? &p.surface_voxels : nullptr);
   for (const auto& q : predicted) p.predicted_box.extend(q.cast<double>());
@@ -362,6 +363,8 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
     }
   }
   d.continued_points = worth->continued_points;
+  d.view_space = worth->view_space;
+  d.view_space_switched = !d.view_space.empty() && d.view_space != config_.candidates.type;
   // Not worth a flight (min_gain_ratio): hold this round.
   d.min_gain = minGain(prepared);
   if (d.status == NbvDecision::Status::kChosen && d.min_gain > 0 && newSurface(d.chosen(), *worth) < d.min_gain) {

@@ -66,6 +66,7 @@ struct RoundRecord {
   Eigen::Vector3d view = Eigen::Vector3d::Zero();
   int subgraph_size = 1;
   std::string fallback;         // non-empty: the planner decided on its fallback prediction (why)
+  std::string view_space;       // non-empty: its views were another view space's than the configured one
 };
 
 class MissionRunner {

@@ -110,7 +110,10 @@ std::vector<std::string> viewSpaceTypes();
 
 // Views on the configured rings around `predicted` (throws InputError on an empty cloud);
 // `obstacles` (optional) is the scene OctoMap whose occupied cells views must keep clear of.
+// `placed_by` (optional) gets the view space that placed them: config.type, unless it handed
+// over to another (pitched_cap_or_contour: standoff_contour where the rings are out of reach).
 std::vector<CandidateView> generateCandidateViews(const PointCloud& predicted, const CandidateViewConfig& config,
-                                                  const SceneOccupancy* obstacles = nullptr);
+                                                  const SceneOccupancy* obstacles = nullptr,
+                                                  std::string* placed_by = nullptr);
 
 }  // namespace mapnbv

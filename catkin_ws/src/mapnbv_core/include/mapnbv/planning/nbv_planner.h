@@ -140,6 +140,8 @@ struct NbvDecision {
   std::string fallback;  // non-empty: why the decision was made on the fallback prediction
   std::size_t min_gain = 0;  // min_gain_ratio > 0: the new surface worth a flight (voxels)
   std::size_t continued_points = 0;  // planned on the observation continued past a cut-off edge
+  std::string view_space;  // that placed the candidates (generateCandidateViews' placed_by)
+  bool view_space_switched = false;  // another than the configured one (pitched_cap_or_contour's contour)
 
   const CandidateEvaluation& chosen() const { return candidates.at(index); }
   std::string describe() const;
@@ -176,6 +178,7 @@ struct PreparedDecision {
   // Why the decision without claims calls for the fallback (empty: it does not).
   std::string claim_free_fallback;
   std::size_t continued_points = 0;  // added past a cut-off top or bottom (continuation_of_height)
+  std::string view_space;  // that placed the candidates (generateCandidateViews' placed_by)
   double prepare_ms = 0.0;
 };
 

@@ -86,6 +86,7 @@ struct RobotPlan {
   std::vector<CandidateSummary> candidates;           // what it scored (may be empty)
   std::shared_ptr<const PointCloud> prediction;       // what it planned on (null: none)
   std::string fallback;                               // non-empty: decided on the fallback prediction, and why
+  std::string view_space;                             // non-empty: the views were another view space's (NbvDecision)
   bool chosen() const { return status == NbvDecision::Status::kChosen; }
 };
 

@@ -50,6 +50,7 @@ RobotPlan planFromDecision(int robot, const NbvDecision& d) {
   p.max_gain = d.max_gain;
   p.planning_ms = d.planning_ms;
   p.fallback = d.fallback;
+  if (d.view_space_switched) p.view_space = d.view_space;
   if (d.status == NbvDecision::Status::kChosen) {
     const CandidateEvaluation& e = d.chosen();
     p.view = e.view;
