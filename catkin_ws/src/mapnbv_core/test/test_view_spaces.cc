@@ -465,6 +465,15 @@ TEST(ViewSpaces, PitchedCapOrContourTakesTheContourWhereTheRingsAreOutOfReach) {
     EXPECT_EQ(d.view_space_switched, range < 100.0) << range;
     EXPECT_EQ(d.describe().find("views on standoff_contour") != std::string::npos, range < 100.0) << d.describe();
   }
+  // A cloud 1000 km long (stray or hostile): the tiling says what is wrong instead of placing
+  // millions of views; pitched_cap_or_contour keeps its rings there.
+  PointCloud huge = surface;
+  for (int i = 0; i < 50; ++i) huge.emplace_back(-5.0e5f + 2.0e4f * i, 0.0f, 5.0f);
+  huge.emplace_back(5.0e5f, 0.0f, 5.0f);
+  EXPECT_THROW(generateCandidateViews(huge, space("standoff_contour", 25.0)), InputError);
+  EXPECT_TRUE(same(generateCandidateViews(huge, space("pitched_cap_or_contour", 25.0), nullptr, &placed_by),
+                   generateCandidateViews(huge, space("pitched_cap", 25.0))));
+  EXPECT_EQ(placed_by, "pitched_cap_or_contour");
   const PointCloud small = sampleSurface(test::box({-10, -3, 0}, {10, 3, 5}), 3000, 43);
   EXPECT_TRUE(same(generateCandidateViews(small, space("pitched_cap_or_contour", 80.0)),
                    generateCandidateViews(small, space("pitched_cap", 80.0))));

@@ -283,6 +283,18 @@ class EllipseCapViewSpace : public ViewSpace {
 // views; a 250 m tower gets a stack of rings, a 300 m ship a long ring and a row of top views.
 class StandoffViewSpace : public ViewSpace {
  public:
+  static constexpr double kMaxTiledViews = 20000.0;  // a 300 m ship with a 25 m camera takes ~200
+  // Views the tiling of f needs (rings x views per ring + top views), before the team's share.
+  double tilingViews(const ObjectFrame& f) const {
+    const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
+    if (!(s > 1e-6)) return 1.0;  // all points in one place
+    const double across = 2.0 * s * std::tan(0.5 * c_.camera_hfov) * (1.0 - c_.overlap);
+    const double up = 2.0 * s * std::tan(0.5 * c_.camera_vfov) * (1.0 - c_.overlap);
+    const double a = f.half_major + s, b = f.half_minor + s;
+    const double perimeter = M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));
+    return std::max(1.0, std::ceil((f.zmax - f.zmin) / up)) * std::ceil(perimeter / across) +
+           std::max(1.0, std::ceil(2.0 * f.half_major / up)) * std::max(1.0, std::ceil(2.0 * f.half_minor / across));
+  }
   using ViewSpace::ViewSpace;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
     return tiled(f, [&](const Band& b) { return ellipseRing(f, b.standoff, b.ellipse_views, b.z, b.z); });
@@ -306,9 +318,16 @@ class StandoffViewSpace : public ViewSpace {
     const double across = 2.0 * s * std::tan(0.5 * c_.camera_hfov) * keep;
     const double up = 2.0 * s * std::tan(0.5 * c_.camera_vfov) * keep;
     const double height = f.zmax - f.zmin;
-    const int rings = std::max(1, static_cast<int>(std::ceil(height / up)));
     const double a = f.half_major + s, b = f.half_minor + s;
     const double perimeter = M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));  // Ramanujan
+    // A prediction thousands of camera footprints across is no object (a stray or hostile cloud):
+    // say so rather than tile it with millions of views.
+    if (!(tilingViews(f) <= kMaxTiledViews))
+      throw InputError("predicted cloud", "spans " + std::to_string(2.0 * f.half_major) + " x " +
+                                              std::to_string(2.0 * f.half_minor) + " x " + std::to_string(height) +
+                                              " m: tiling it by the camera's footprint would take more than " +
+                                              std::to_string(static_cast<int>(kMaxTiledViews)) + " views");
+    const int rings = std::max(1, static_cast<int>(std::ceil(height / up)));
     const int n = std::max(perRing(rings), static_cast<int>(std::ceil(perimeter / across)));
     std::vector<CandidateView> views;
     for (int i = 0; i < rings; ++i) {
@@ -342,6 +361,8 @@ class StandoffViewSpace : public ViewSpace {
 class StandoffContourViewSpace : public StandoffViewSpace {
  public:
   using StandoffViewSpace::StandoffViewSpace;
+  // Distance-grid cells of one band (a 300 m ship at the finest cell: ~600k).
+  static constexpr double kMaxContourCells = 4.0e6;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
     return tiled(f, [&](const Band& b) {
       auto views = contourRing(f, b.standoff, b.across, b.min_views, b.z, b.half_band);
@@ -370,6 +391,8 @@ class StandoffContourViewSpace : public StandoffViewSpace {
     for (const auto& q : pts) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
     lo.array() -= s + 2.0 * cell;
     hi.array() += s + 2.0 * cell;
+    const double cells = std::ceil((hi.x() - lo.x()) / cell) * std::ceil((hi.y() - lo.y()) / cell);
+    if (!(cells <= kMaxContourCells)) return {};  // the ellipse's views instead
     const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)), ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell));
     std::vector<std::vector<int>> bucket(static_cast<std::size_t>(nx) * ny);
     auto cellOf = [&](const Eigen::Vector2d& q) {
@@ -436,19 +459,20 @@ class PitchedCapOrContourViewSpace : public ViewSpace {
  public:
   explicit PitchedCapOrContourViewSpace(const CandidateViewConfig& c) : ViewSpace(c), near_(c), far_(c) {}
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
-    return ringsOutOfReach(f) ? far_.generate(f) : near_.generate(f);
+    return contour(f) ? far_.generate(f) : near_.generate(f);
   }
-  std::string placedBy(const ObjectFrame& f) const override {
-    return ringsOutOfReach(f) ? "standoff_contour" : c_.type;
-  }
+  std::string placedBy(const ObjectFrame& f) const override { return contour(f) ? "standoff_contour" : c_.type; }
 
  private:
   // The innermost ring's distance from the footprint's sides (its minor half-extent): what the
   // nearest ring views have to see across.
+  bool contour(const ObjectFrame& f) const {
+    return ringsOutOfReach(f) && far_.tilingViews(f) <= StandoffViewSpace::kMaxTiledViews;  // else the rings, as before
+  }
   bool ringsOutOfReach(const ObjectFrame& f) const {
     double innermost = std::numeric_limits<double>::infinity();
     for (const auto& ring : c_.rings) innermost = std::min(innermost, withinReach(ring.radius_of_d_max * f.d_max, f.r_horizontal));
-    return innermost - f.half_minor > c_.contour_beyond_range * c_.camera_max_range;
+    return std::isfinite(innermost - f.half_minor) && innermost - f.half_minor > c_.contour_beyond_range * c_.camera_max_range;
   }
   PitchedCapViewSpace near_;
   StandoffContourViewSpace far_;
