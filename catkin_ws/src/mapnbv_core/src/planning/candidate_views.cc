@@ -464,11 +464,12 @@ class PitchedCapOrContourViewSpace : public ViewSpace {
   std::string placedBy(const ObjectFrame& f) const override { return contour(f) ? "standoff_contour" : c_.type; }
 
  private:
+  // A cloud too large to tile (stray or hostile) keeps the rings, as pitched_cap would.
+  bool contour(const ObjectFrame& f) const {
+    return ringsOutOfReach(f) && far_.tilingViews(f) <= StandoffViewSpace::kMaxTiledViews;
+  }
   // The innermost ring's distance from the footprint's sides (its minor half-extent): what the
   // nearest ring views have to see across.
-  bool contour(const ObjectFrame& f) const {
-    return ringsOutOfReach(f) && far_.tilingViews(f) <= StandoffViewSpace::kMaxTiledViews;  // else the rings, as before
-  }
   bool ringsOutOfReach(const ObjectFrame& f) const {
     double innermost = std::numeric_limits<double>::infinity();
     for (const auto& ring : c_.rings) innermost = std::min(innermost, withinReach(ring.radius_of_d_max * f.d_max, f.r_horizontal));
