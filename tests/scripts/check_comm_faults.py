@@ -138,7 +138,11 @@ class CommFaultsCheck(unittest.TestCase):
                 ended_inside = any(s.status == "stopped" and s.round <= ended[i] + 1 for _, s in statuses[i])
                 self.assertTrue(ended_inside or any(sorted(s.subgraph) == others for s in inside[i]),
                                 "robot %d never planned with %s during the silence: %s" % (i, others, summary))
-            before = [s for i in others for s in decided[i] if s.round <= began[i]]
+            # Round 0 counts as before: the silence begins once robot 2 has decided round 0, and
+            # every round-0 subgraph was formed at the mission's start, however late a decision
+            # over this radio reached the relay (it saw robots 0 and 1 at round -1 in one run:
+            # their round-0 statuses came 8 s late).
+            before = [s for i in others for s in decided[i] if s.round <= max(began[i], 0)]
             self.assertTrue(any(silent in s.subgraph for s in before), "robot %d was never in a subgraph before the "
                             "silence: %s" % (silent, summary))
             # Rejoin: the others hear it again, and plan with it if they still plan a round later.
