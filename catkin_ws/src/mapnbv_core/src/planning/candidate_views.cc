@@ -286,14 +286,10 @@ class StandoffViewSpace : public ViewSpace {
   static constexpr double kMaxTiledViews = 20000.0;  // a 300 m ship with a 25 m camera takes ~200
   // Views the tiling of f needs (rings x views per ring + top views), before the team's share.
   double tilingViews(const ObjectFrame& f) const {
-    const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
-    if (!(s > 1e-6)) return 1.0;  // all points in one place
-    const double across = 2.0 * s * std::tan(0.5 * c_.camera_hfov) * (1.0 - c_.overlap);
-    const double up = 2.0 * s * std::tan(0.5 * c_.camera_vfov) * (1.0 - c_.overlap);
-    const double a = f.half_major + s, b = f.half_minor + s;
-    const double perimeter = M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));
-    return std::max(1.0, std::ceil((f.zmax - f.zmin) / up)) * std::ceil(perimeter / across) +
-           std::max(1.0, std::ceil(2.0 * f.half_major / up)) * std::max(1.0, std::ceil(2.0 * f.half_minor / across));
+    const Footprint t = footprint(f);
+    if (!(t.s > 1e-6)) return 1.0;  // all points in one place
+    return std::max(1.0, std::ceil((f.zmax - f.zmin) / t.up)) * std::ceil(t.perimeter / t.across) +
+           std::max(1.0, std::ceil(2.0 * f.half_major / t.up)) * std::max(1.0, std::ceil(2.0 * f.half_minor / t.across));
   }
   using ViewSpace::ViewSpace;
   std::vector<CandidateView> generate(const ObjectFrame& f) const override {
@@ -309,17 +305,24 @@ class StandoffViewSpace : public ViewSpace {
     int ellipse_views, min_views;
     double z, half_band;
   };
+  // The stand-off s, the image footprint there less the overlap (across: horizontal field of
+  // view; up: vertical), and the perimeter of the footprint's ellipse grown by s.
+  struct Footprint {
+    double s, across, up, perimeter;
+  };
+  Footprint footprint(const ObjectFrame& f) const {
+    const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
+    const double keep = 1.0 - c_.overlap;
+    const double a = f.half_major + s, b = f.half_minor + s;
+    return {s, 2.0 * s * std::tan(0.5 * c_.camera_hfov) * keep, 2.0 * s * std::tan(0.5 * c_.camera_vfov) * keep,
+            M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)))};  // Ramanujan
+  }
   // ring(band): the band's views.
   template <typename Ring>
   std::vector<CandidateView> tiled(const ObjectFrame& f, Ring ring) const {
-    const double s = std::min(c_.standoff_of_d_max * f.d_max, c_.standoff_of_range * c_.camera_max_range);
-    const double keep = 1.0 - c_.overlap;
-    // Image footprint at distance s: across (horizontal field of view) and up (vertical).
-    const double across = 2.0 * s * std::tan(0.5 * c_.camera_hfov) * keep;
-    const double up = 2.0 * s * std::tan(0.5 * c_.camera_vfov) * keep;
+    const Footprint t = footprint(f);
+    const double s = t.s, across = t.across, up = t.up, perimeter = t.perimeter;
     const double height = f.zmax - f.zmin;
-    const double a = f.half_major + s, b = f.half_minor + s;
-    const double perimeter = M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));  // Ramanujan
     // A prediction thousands of camera footprints across is no object (a stray or hostile cloud):
     // say so rather than tile it with millions of views.
     if (!(tilingViews(f) <= kMaxTiledViews))
