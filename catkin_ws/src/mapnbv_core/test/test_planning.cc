@@ -54,6 +54,34 @@ TEST(StoppingRule, NoveltyAboveTauStops) {
   EXPECT_TRUE(rule.shouldStop(0, 1000, rule.max_iterations));
 }
 
+TEST(StoppingRule, TauFollowsTheShareOfTheObjectAViewCanSee) {
+  StoppingRule rule;
+  rule.camera_range = 25.0;
+  // Off (the paper): the extent changes nothing.
+  EXPECT_TRUE(rule.shouldStop(960, 1000, 1, 150.0));
+  rule.tau_follows_view_share = true;
+  // A camera that reaches across the object: tau as given.
+  EXPECT_DOUBLE_EQ(rule.effectiveTau(20.0), 0.95);
+  EXPECT_TRUE(rule.shouldStop(960, 1000, 1, 20.0));
+  // A 150 m hull: a round that added 4% is a round's worth (share (25/150)^2), not the end.
+  EXPECT_NEAR(rule.viewShare(150.0), 1.0 / 36.0, 1e-12);
+  EXPECT_NEAR(rule.effectiveTau(150.0), 1.0 - 0.05 / 36.0, 1e-12);
+  EXPECT_FALSE(rule.shouldStop(960, 1000, 1, 150.0));
+  EXPECT_TRUE(rule.shouldStop(999, 1000, 1, 150.0));   // 0.1% new: stop
+  EXPECT_TRUE(rule.shouldStop(0, 1000, rule.max_iterations, 150.0));
+  // No camera range known, or no extent: tau as given.
+  EXPECT_DOUBLE_EQ(rule.effectiveTau(0.0), 0.95);
+  rule.camera_range = 0.0;
+  EXPECT_DOUBLE_EQ(rule.effectiveTau(150.0), 0.95);
+  // The extent is the largest side of the cloud's box.
+  EXPECT_DOUBLE_EQ(largestExtent({}), 0.0);
+  EXPECT_DOUBLE_EQ(largestExtent({Point(0, 0, 0), Point(3, -40, 2), Point(1, 10, 8)}), 50.0);
+  ConfigReader r(YAML::Load("{tau_follows_view_share: true}"), "planner.yaml");
+  StoppingRule read;
+  read.read(r);
+  EXPECT_TRUE(read.tau_follows_view_share);
+}
+
 TEST(StoppingRule, ReadNamesTheKeyThatIsOutOfRange) {
   StoppingRule rule;
   ConfigReader ok(YAML::Load("{tau: 0.9, max_iterations: 7}"), "planner.yaml");

@@ -101,6 +101,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       }
       config_ = mapnbv::NbvPlannerConfig::fromConfig(planner);
       config_.object_size = object_size;  // bounds the object's continuation past a cut-off edge
+      stopping_.camera_range = mapnbv::CameraModel::fromConfig(config_.camera).maxRange();
       mapnbv::ConfigReader vis = p.child("visualization");
       vis.get("enabled", &visualize_);
       double arrow_length = 0.0;  // 0: 0.15 x the object size
@@ -311,12 +312,15 @@ class PlannerNodelet : public nodelet::Nodelet {
       dropSilent(&members);
       const std::size_t points_now = fusion_.points_seen;
       const double novelty = stopping_.novelty(points_before_, points_now);
-      if (round_ > 0 && stopping_.shouldStop(points_before_, points_now, static_cast<int>(round_))) {
+      const double extent =
+          stopping_.tau_follows_view_share && fused_ ? mapnbv::largestExtent(fromPointCloud2(*fused_, "fused_cloud")) : 0.0;
+      if (round_ > 0 && stopping_.shouldStop(points_before_, points_now, static_cast<int>(round_), extent)) {
         stopped_ = true;
         saveState();
         saveFinalModel();
         publishStatus("stopped", members, {}, {}, points_now, novelty, nullptr);
-        NODELET_INFO("planner %d: stopped at round %u (novelty %.3f, %zu points)", robot_id_, round_, novelty, points_now);
+        NODELET_INFO("planner %d: stopped at round %u (novelty %.3f > tau %.4f, %zu points)", robot_id_, round_, novelty,
+                     stopping_.effectiveTau(extent), points_now);
         break;
       }
       points_before_ = points_now;

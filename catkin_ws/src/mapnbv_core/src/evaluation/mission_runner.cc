@@ -96,6 +96,7 @@ std::size_t claimBytes(std::size_t voxels) { return 120 + 8 * voxels; }
 
 MissionRunner::MissionRunner(const MissionConfig& config)
     : config_(config), sim_(config.sim), camera_(CameraModel::fromConfig(config.sim.camera)) {
+  config_.stopping.camera_range = camera_.maxRange();
   const FusionConfig fc = withObjectSize(config.fusion, sim_.scene().targetSize());
   bytes_sent_.assign(sim_.numRobots(), 0);
   voxel_size_ = fc.effectiveVoxelSize();
@@ -231,7 +232,8 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
       for (int id : g) {  // ascending ids: the sequential greedy order
         if (stopped[id]) continue;
         const std::size_t now = fusion_[id]->pointsSeen();
-        if (round > 0 && config_.stopping.shouldStop(points_before[id], now, round)) {
+        const double extent = config_.stopping.tau_follows_view_share ? largestExtent(fusion_[id]->objectCloud().points()) : 0.0;
+        if (round > 0 && config_.stopping.shouldStop(points_before[id], now, round, extent)) {
           stopped[id] = true;
           RoundRecord rec;
           rec.robot = id;
