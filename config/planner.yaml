@@ -2,6 +2,9 @@
 # the launch file).
 world_frame: world
 tau: 0.95                 # stop when |S_{t-1}| / |S_t| > tau (paper)
+tau_follows_view_share: true  # tau' = 1 - (1 - tau) min(1, (camera range / cloud extent)^2): on an object much
+                          # larger than the camera's reach a round adds a few % and is not the end (a 60 m
+                          # airliner, a 150 m hull at 25 m: results/benchmark_hard); with 80 m round 20 m, tau as given
 max_iterations: 12        # hard cap on planning rounds
 claim_timeout: 5.0        # wall s to wait for each lower-ID neighbour's claim, then skip it
 neighbour_timeout: 3.0    # wall s: a robot whose beacon is older is out of the subgraph

@@ -9,6 +9,7 @@
 # and a mission may take more rounds (measured on the development ship: 8 robots end at coverage
 # 0.657 with tau 0.95 and 12 rounds, 0.793 with these; config/benchmark_scale.yaml).
 tau: 0.99
+tau_follows_view_share: false  # as measured (results/benchmark_scale, benchmark_hard): tau 0.99 already
 max_iterations: 24
 planner:
   continuation_of_height: 0.0  # not measured on these objects yet (their views stand within range anyway)

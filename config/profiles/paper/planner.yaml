@@ -4,6 +4,7 @@
 # lambda 0.9, the tau 0.95 novelty stop, hidden point removal, and no fallback: a round without
 # gain ends the robot's mission as in Algorithm 1.
 tau: 0.95
+tau_follows_view_share: false  # the paper's novelty stop as it is
 planner:
   lambda: 0.9
   fallback: none
