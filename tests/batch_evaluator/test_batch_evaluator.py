@@ -77,7 +77,26 @@ class BatchEvaluator(unittest.TestCase):
                                capture_output=True, text=True, timeout=120)
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
         self.assertIn("resuming: 6 missions already done, 0 to run", again.stdout)
+        self.assertNotIn("other source trees", again.stdout)  # the same source made them
         self.assertEqual(len(read(os.path.join(self.out, "runs.csv"))), 6)
+        # A mission another commit made is kept, and said to be.
+        path = os.path.join(self.out, "runs", "box", "frontier_n2_s1.run.csv")
+        with open(path) as f:
+            original = f.read()
+        lines = original.rstrip("\n").split("\n")
+        lines[-1] = lines[-1].rsplit(",", 1)[0] + ",0123abcdef99"
+        with open(path, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        try:
+            older = subprocess.run([evaluator(), "--experiment", os.path.join(HERE, "experiment.yaml"), "--out", self.out,
+                                    "--no-merge"], capture_output=True, text=True, timeout=120)
+            self.assertEqual(older.returncode, 0, older.stdout + older.stderr)
+            self.assertIn("resuming: 6 missions already done, 0 to run", older.stdout)
+            self.assertIn("warning: 1 of the missions kept were made by other source trees", older.stdout)
+            self.assertIn("0123abcdef99 (1)", older.stdout)
+        finally:
+            with open(path, "w") as f:
+                f.write(original)
 
     def test_3_report_from_the_tables(self):
         p = subprocess.run(["/usr/bin/python3", REPORT, self.out, "--command", "test"], capture_output=True, text=True,

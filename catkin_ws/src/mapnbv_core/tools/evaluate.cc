@@ -117,6 +117,16 @@ std::vector<ObjectSpec> readObjectSource(const std::string& path, const std::str
   return kept;
 }
 
+// The commit column of a mission's results (its last field; "" when unreadable).
+std::string runCsvCommit(const fs::path& run_csv) {
+  std::ifstream in(run_csv);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  const std::size_t comma = last.rfind(',');
+  return comma == std::string::npos ? std::string() : last.substr(comma + 1);
+}
+
 std::string formatDuration(double s) {
   char buf[32];
   if (s >= 3600) std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
@@ -356,11 +366,14 @@ int main(int argc, char** argv) {
   std::vector<const Job*> todo;
   std::vector<std::string> failures;
   int skipped = 0;
+  std::map<std::string, int> resumed_by_other_commit;  // missions kept that another source tree made
   for (const auto& j : all_jobs) {
     fs::create_directories((out / j.stem).parent_path());
     const bool traced = !settings.trace || fs::exists(out / (j.stem + ".trace") / "trace.yaml");
     if ((!force || merge_only) && traced && fs::exists(out / (j.stem + ".run.csv"))) {
       ++skipped;
+      const std::string made_by = runCsvCommit(out / (j.stem + ".run.csv"));
+      if (made_by != settings.commit) ++resumed_by_other_commit[made_by.empty() ? "unknown" : made_by];
       continue;
     }
     if (merge_only) {  // nothing runs: a mission without results is missing from the tables
@@ -371,6 +384,19 @@ int main(int argc, char** argv) {
     todo.push_back(&j);
   }
   if (skipped && !merge_only) std::printf("resuming: %d missions already done, %zu to run\n", skipped, todo.size());
+  if (!resumed_by_other_commit.empty()) {
+    // A folder left from older code is resumed as it is (merging runs of several commits is
+    // legitimate), but silently mixing them is not: say which missions are not this source's.
+    int n = 0;
+    std::string which;
+    for (const auto& [commit, count] : resumed_by_other_commit) {
+      n += count;
+      which += (which.empty() ? "" : ", ") + commit + " (" + std::to_string(count) + ")";
+    }
+    std::printf("warning: %d of the missions kept were made by other source trees than this one (%s): %s; "
+                "--force runs them again\n",
+                n, settings.commit.c_str(), which.c_str());
+  }
   if (merge_only) std::printf("merge only: %d missions have results, %zu have none\n", skipped, failures.size());
   std::fflush(stdout);
   if (slurm.enabled && !todo.empty()) {
