@@ -80,4 +80,4 @@ objects_resolved:
     up_axis: z
     size: 40
     scale: 1
-commit: 6369a6445e24
+commit: dc30a350ce79
