@@ -6,7 +6,7 @@
 //                             [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9]
 //                             [--surfel-neighbours 6] [--surfel-own-surface 0,0.25]
 //                             [--voxel-surfel-radius 1.0]
-//                             [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels]
+//                             [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels] [--camera-truth]
 //                             [--explain]
 // --explain: where each method errs: its false positives by how far in front of the point the
 // mesh hides it, its misses by the angle between the view ray and the surface.
@@ -44,7 +44,7 @@ const char* kUsage =
     "usage: mapnbv_benchmark_planning [--mesh FILE] [--points 16384] [--runs 10] [--threads 2]\n"
     "  [--hpr-exponent 1.5] [--zbuffer-scale 0.25] [--surfel-radius-scale 0.9] [--surfel-neighbours 6]\n"
     "  [--surfel-own-surface 0,0.25] [--voxel-surfel-radius 1.0]\n"
-    "  [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels] [--explain]\n"
+    "  [--truth-tolerance 0.05] [--methods hpr,zbuffer,surfels,voxel_surfels] [--explain] [--camera-truth]\n"
     "One MAP-NBV planning step: visibility by HPR, z-buffer, surfels and voxel surfels, RRT-Connect queries\n"
     "(prints figures).\n";
 }  // namespace
@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
   double voxel_surfel_radius = defaults.voxel_surfel_radius;
   std::vector<std::string> names = {"hpr", "zbuffer", "surfels", "voxel_surfels"};
   double truth_tolerance = 0.05;  // m: a point is visible when the mesh's first hit is this close to it
+  // Also per voxel against what the camera's depth image of the mesh holds: a predicted voxel is
+  // seen when a pixel's return falls in it (a voxel at a grazing angle covers less than a pixel
+  // and is often missed by the camera, though a ray to its points reaches them).
+  bool camera_truth = false;
   bool explain = false;
   cli::Parser p(argc, argv, kUsage);
   while (p.next()) {
@@ -97,6 +101,7 @@ int main(int argc, char** argv) {
     else if (p.flag() == "--voxel-surfel-radius") voxel_surfel_radius = p.doubleIn(0.3, 3.0);
     else if (p.flag() == "--explain") explain = true;
     else if (p.flag() == "--truth-tolerance") truth_tolerance = p.doubleIn(0.0, 10.0);
+    else if (p.flag() == "--camera-truth") camera_truth = true;
     else if (p.flag() == "--methods") {
       names = cli::splitList(p.value());
       for (const auto& n : names)
@@ -157,6 +162,8 @@ int main(int argc, char** argv) {
   // points is).
   std::vector<double> precision(num_methods, 0.0), recall(num_methods, 0.0), dice(num_methods, 0.0);
   std::vector<double> voxel_precision(num_methods, 0.0), voxel_recall(num_methods, 0.0);
+  std::vector<double> camera_precision(num_methods, 0.0), camera_recall(num_methods, 0.0);
+  double point_truth_voxels_imaged = 0.0;  // share of the ray truth's voxels the camera images
   const VoxelCloud grid(cfg.voxel_size);
   std::vector<VoxelKey> key_of(predicted.size());
   for (std::size_t i = 0; i < predicted.size(); ++i) key_of[i] = grid.keyOf(predicted[i]);
@@ -179,6 +186,23 @@ int main(int argc, char** argv) {
     for (size_t j = 0; j < in_view.size(); ++j)
       if (hits[j].distance >= 1.f - truth_tolerance / dirs[j].norm()) truth.push_back(in_view[j]);  // first hit is the point
     const auto truth_voxels = voxels(truth);
+    std::unordered_set<VoxelKey, VoxelKeyHash> imaged;  // predicted voxels the depth image has a return in
+    if (camera_truth) {
+      static const std::unordered_set<VoxelKey, VoxelKeyHash> predicted_voxels = voxels(all);
+      DepthImage depth;
+      rc.render(cam, T, &depth, nullptr, threads);
+      for (int v = 0; v < depth.height; ++v)
+        for (int u = 0; u < depth.width; ++u) {
+          const float z = depth.at(u, v);
+          if (!std::isfinite(z)) continue;
+          const Point p = (T * (cam.pixelRay(u, v) * z).cast<double>()).cast<float>();
+          const VoxelKey key = grid.keyOf(p);
+          if (predicted_voxels.count(key)) imaged.insert(key);
+        }
+      std::size_t both = 0;
+      for (const auto& key : truth_voxels) both += imaged.count(key);
+      point_truth_voxels_imaged += ratio(both, truth_voxels.size());
+    }
     if (explain) {
       std::vector<float> gap(predicted.size(), -1.f), angle(predicted.size(), -1.f);
       for (size_t j = 0; j < in_view.size(); ++j) {
@@ -207,6 +231,12 @@ int main(int argc, char** argv) {
       for (const auto& key : seen_voxels) both_voxels += truth_voxels.count(key);
       voxel_precision[m] += ratio(both_voxels, seen_voxels.size());
       voxel_recall[m] += ratio(both_voxels, truth_voxels.size());
+      if (camera_truth) {
+        std::size_t both_imaged = 0;
+        for (const auto& key : seen_voxels) both_imaged += imaged.count(key);
+        camera_precision[m] += ratio(both_imaged, seen_voxels.size());
+        camera_recall[m] += ratio(both_imaged, imaged.size());
+      }
       std::vector<int> inter, agree;
       std::set_intersection(visible[m][k].begin(), visible[m][k].end(), truth.begin(), truth.end(), std::back_inserter(inter));
       precision[m] += visible[m][k].empty() ? 1.0 : static_cast<double>(inter.size()) / visible[m][k].size();
@@ -225,6 +255,14 @@ int main(int argc, char** argv) {
                 names[m].c_str(), vis_ms[m], precision[m] / views.size(), recall[m] / views.size(),
                 dice[m] / views.size(), voxel_precision[m] / views.size(), voxel_recall[m] / views.size());
 
+  if (camera_truth) {
+    std::printf("per voxel against the depth image of the mesh (%d x %d pixels; a predicted voxel is seen when a return\n"
+                "falls in it; it images %.3f of the voxels the rays to the points reach):\n",
+                cam.width(), cam.height(), point_truth_voxels_imaged / views.size());
+    for (int m = 0; m < num_methods; ++m)
+      std::printf("  %-13s precision %.3f  recall %.3f\n", names[m].c_str(), camera_precision[m] / views.size(),
+                  camera_recall[m] / views.size());
+  }
   if (explain) {
     std::printf("where they err (all candidates): false positives by how far in front of the point the mesh hides\n"
                 "it (< 0.2 m, 0.2-0.5, 0.5-2, > 2, nothing hit), misses by the view ray's angle to the surface (< 10 deg,\n"
