@@ -337,6 +337,36 @@ TEST(MissionRobustness, FallbackPlansOnTheObservationWhenThePredictionGivesNothi
 // prediction has surface no view shows: with both, the robots drop what their views did not
 // show, hold once no view is worth a flight and stop by novelty; without, they chase the
 // phantom surface to the round cap, for no more coverage.
+TEST(MissionRunner, TheNoveltyStopFollowsTheShareOfTheObjectTheCameraReaches) {
+  auto rounds = [](const std::vector<RoundRecord>& rs) {
+    int n = 0;
+    for (const auto& r : rs) n = std::max(n, r.round + 1);
+    return n;
+  };
+  // A camera that reaches across the object: the rule changes nothing, record for record.
+  MissionConfig c = boxMission("runner_share_far");
+  const auto paper = MissionRunner(c).run();
+  c.stopping.tau_follows_view_share = true;
+  const auto share = MissionRunner(c).run();
+  ASSERT_EQ(paper.size(), share.size());
+  for (std::size_t i = 0; i < paper.size(); ++i) {
+    EXPECT_EQ(paper[i].status, share[i].status) << i;
+    EXPECT_EQ(paper[i].view_index, share[i].view_index) << i;
+  }
+  // A camera whose range is under the object's extent (8 m): the runner hands the rule its range
+  // and the fused cloud's extent, so robots go on past the plain rule's stop and see more (6
+  // rounds against 4 when written).
+  MissionConfig s = boxMission("runner_share_near");
+  s.sim.camera.max_range = 7.0;
+  s.stopping.max_iterations = 10;
+  s.stopping.tau = 0.8;  // tau' = 1 - 0.2 x (7 / ~8)^2: about 0.85
+  const auto stops_early = MissionRunner(s).run();
+  s.stopping.tau_follows_view_share = true;
+  const auto goes_on = MissionRunner(s).run();
+  EXPECT_GT(rounds(goes_on), rounds(stops_early));
+  EXPECT_GT(goes_on.back().team.points_seen, stops_early.back().team.points_seen);
+}
+
 TEST(MissionRunner, RefutedPhantomsAndCrumbsEndTheMissionSooner) {
   MissionConfig c = boxMission("runner_min_gain");
   c.stopping.tau = 0.99;
