@@ -312,8 +312,14 @@ class PlannerNodelet : public nodelet::Nodelet {
       dropSilent(&members);
       const std::size_t points_now = fusion_.points_seen;
       const double novelty = stopping_.novelty(points_before_, points_now);
-      const double extent =
-          stopping_.tau_follows_view_share && fused_ ? mapnbv::largestExtent(fromPointCloud2(*fused_, "fused_cloud")) : 0.0;
+      double extent = 0.0;  // of the subgraph's cloud, for a tau that follows the view's share
+      if (stopping_.tau_follows_view_share && fused_) {
+        try {
+          extent = mapnbv::largestExtent(fromPointCloud2(*fused_, "fused_cloud"));
+        } catch (const mapnbv::InputError& e) {  // the round's planning reports it; here tau stays as given
+          NODELET_WARN("planner %d: %s; the novelty stop uses tau as given", robot_id_, e.what());
+        }
+      }
       if (round_ > 0 && stopping_.shouldStop(points_before_, points_now, static_cast<int>(round_), extent)) {
         stopped_ = true;
         saveState();
