@@ -287,7 +287,7 @@ PreparedDecision NbvPlanner::prepareCandidates(const Transform& current_pose, co
   const std::vector<CandidateView> views = generateCandidateViews(predicted, config_.candidates, occupancy, &p.view_space);
   p.candidates = visibleUnobserved(views, observed, predicted, occupancy,
                                    config_.min_gain_ratio > 0.0 ? &p.surface_voxels : nullptr);
-  for (const auto& q : predicted) p.predicted_box.extend(q.cast<double>());
+  p.predicted_box = boundingBox(predicted);
   p.views_box.extend(current_pose.translation());
   for (const auto& v : views) p.views_box.extend(v.position);
   NbvDecision d;

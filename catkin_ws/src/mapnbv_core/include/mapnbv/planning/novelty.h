@@ -14,13 +14,7 @@ namespace mapnbv {
 
 // Largest side of the axis-aligned box round `cloud` (0 for fewer than two points).
 inline double largestExtent(const PointCloud& cloud) {
-  if (cloud.size() < 2) return 0.0;
-  Point lo = cloud.front(), hi = cloud.front();
-  for (const Point& p : cloud) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return static_cast<double>((hi - lo).maxCoeff());
+  return cloud.size() < 2 ? 0.0 : boundingBox(cloud).sizes().maxCoeff();
 }
 
 struct StoppingRule {

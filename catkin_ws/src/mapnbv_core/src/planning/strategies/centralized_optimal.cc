@@ -52,7 +52,7 @@ class CentralizedOptimalStrategy : public TeamStrategy {
       problem.cost.push_back(std::move(row));
     }
 
-    strategies::Reachability reach(config_.planner, fusion.occupancy(), strategies::boundingBox(predicted),
+    strategies::Reachability reach(config_.planner, fusion.occupancy(), boundingBox(predicted),
                                    strategies::viewsBox(views, in.robots));
     std::vector<std::optional<PlannedPath>> paths(in.robots.size());
     ViewAssignment a;

@@ -36,7 +36,7 @@ class RandomViewStrategy : public TeamStrategy {
       p.robot = r.id;
       p.status = NbvDecision::Status::kNoFeasibleCandidate;
       for (const auto& v : views) p.candidates.push_back({v, 0, -1});
-      strategies::Reachability reach(config_.planner, r.fusion->occupancy(), strategies::boundingBox(observed),
+      strategies::Reachability reach(config_.planner, r.fusion->occupancy(), boundingBox(observed),
                                      strategies::viewsBox(views, {r}));
       const int k = strategies::chooseFirstReachable(&p, order, reach, r.pose.translation(), [&](const CandidateView& v) {
         return std::any_of(taken.begin(), taken.end(), [&](const Eigen::Vector3d& t) { return (t - v.position).norm() < 1e-6; });

@@ -12,7 +12,6 @@ inline double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Eigen::AlignedBox3d boundingBox(const PointCloud& cloud);
 // The box of the views and the robots' positions: the path planner's bounds must hold them.
 Eigen::AlignedBox3d viewsBox(const std::vector<CandidateView>& views, const std::vector<RobotInput>& robots);
 

@@ -70,12 +70,6 @@ RobotPlan holdingPlan(int robot) {
 
 namespace strategies {
 
-Eigen::AlignedBox3d boundingBox(const PointCloud& cloud) {
-  Eigen::AlignedBox3d box;
-  for (const auto& p : cloud) box.extend(p.cast<double>());
-  return box;
-}
-
 Eigen::AlignedBox3d viewsBox(const std::vector<CandidateView>& views, const std::vector<RobotInput>& robots) {
   Eigen::AlignedBox3d box;
   for (const auto& v : views) box.extend(v.position);
