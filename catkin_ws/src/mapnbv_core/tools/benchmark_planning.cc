@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
     for (int i : pts) out.insert(key_of[i]);
     return out;
   };
+  const auto predicted_voxels = camera_truth ? voxels(all) : std::unordered_set<VoxelKey, VoxelKeyHash>{};
   std::vector<std::array<long, 5>> false_by_gap(num_methods, std::array<long, 5>{}),
       missed_by_angle(num_methods, std::array<long, 5>{});
   auto ratio = [](std::size_t num, std::size_t den) { return den == 0 ? 1.0 : static_cast<double>(num) / den; };
@@ -188,7 +189,6 @@ int main(int argc, char** argv) {
     const auto truth_voxels = voxels(truth);
     std::unordered_set<VoxelKey, VoxelKeyHash> imaged;  // predicted voxels the depth image has a return in
     if (camera_truth) {
-      static const std::unordered_set<VoxelKey, VoxelKeyHash> predicted_voxels = voxels(all);
       DepthImage depth;
       rc.render(cam, T, &depth, nullptr, threads);
       for (int v = 0; v < depth.height; ++v)

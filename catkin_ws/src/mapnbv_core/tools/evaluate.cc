@@ -119,12 +119,8 @@ std::vector<ObjectSpec> readObjectSource(const std::string& path, const std::str
 
 // The commit column of a mission's results (its last field; "" when unreadable).
 std::string runCsvCommit(const fs::path& run_csv) {
-  std::ifstream in(run_csv);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  const std::size_t comma = last.rfind(',');
-  return comma == std::string::npos ? std::string() : last.substr(comma + 1);
+  const std::vector<std::string> fields = splitCsv(readRunRow(run_csv));
+  return fields.size() > 1 ? fields.back() : std::string();
 }
 
 std::string formatDuration(double s) {
@@ -135,7 +131,6 @@ std::string formatDuration(double s) {
   return buf;
 }
 
-// Second line of a run.csv (the data row).
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -313,7 +313,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       const std::size_t points_now = fusion_.points_seen;
       const double novelty = stopping_.novelty(points_before_, points_now);
       double extent = 0.0;  // of the subgraph's cloud, for a tau that follows the view's share
-      if (stopping_.tau_follows_view_share && fused_) {
+      if (round_ > 0 && stopping_.tau_follows_view_share && fused_) {
         try {
           extent = mapnbv::largestExtent(fromPointCloud2(*fused_, "fused_cloud"));
         } catch (const mapnbv::InputError& e) {  // the round's planning reports it; here tau stays as given

@@ -232,7 +232,8 @@ std::vector<RoundRecord> MissionRunner::run(const std::function<void(const Round
       for (int id : g) {  // ascending ids: the sequential greedy order
         if (stopped[id]) continue;
         const std::size_t now = fusion_[id]->pointsSeen();
-        const double extent = config_.stopping.tau_follows_view_share ? largestExtent(fusion_[id]->objectCloud().points()) : 0.0;
+        const double extent = round > 0 && config_.stopping.tau_follows_view_share
+                                  ? largestExtent(fusion_[id]->objectCloud().points()) : 0.0;
         if (round > 0 && config_.stopping.shouldStop(points_before[id], now, round, extent)) {
           stopped[id] = true;
           RoundRecord rec;
