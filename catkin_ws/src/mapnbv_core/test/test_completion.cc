@@ -1,6 +1,7 @@
 // Completion-network support: normalisation, fixed-size resampling, .npy I/O.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -52,6 +53,32 @@ std::set<std::size_t> indicesOf(const PointCloud& in, const PointCloud& out) {
     idx.insert(static_cast<std::size_t>(it - in.begin()));
   }
   return idx;
+}
+// The plain O(n N) farthest point sampling the header specifies, without the blocked skipping.
+PointCloud referenceFps(PointCloud in, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto less = [](float a, float b) { return (!std::isnan(a) && std::isnan(b)) || a < b; };
+  std::sort(in.begin(), in.end(), [&less](const Point& a, const Point& b) {
+    for (int k = 0; k < 3; ++k) {
+      if (less(a[k], b[k])) return true;
+      if (less(b[k], a[k])) return false;
+    }
+    return false;
+  });
+  std::vector<float> dist(in.size(), std::numeric_limits<float>::infinity());
+  std::size_t current = static_cast<std::size_t>(rng() % in.size());
+  PointCloud out;
+  for (int k = 0; k < n; ++k) {
+    const Point c = in[current];
+    out.push_back(c);
+    dist[current] = -1.f;
+    float best_d = -std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      if (dist[i] >= 0.f) dist[i] = std::min(dist[i], (in[i] - c).squaredNorm());
+      if (dist[i] > best_d) best_d = dist[i], current = i;
+    }
+  }
+  return out;
 }
 }  // namespace
 
@@ -113,6 +140,32 @@ TEST(PointSampling, FpsCoversBetterThanFirstPoints) {
   const PointCloud rnd = randomSubset(c, n, 7);
   EXPECT_LT(coverageRadius(c, fps), 0.5f * coverageRadius(c, first));
   EXPECT_LT(coverageRadius(c, fps), coverageRadius(c, rnd));
+}
+
+TEST(PointSampling, FpsEqualsThePlainLoop) {
+  // A curved surface (a sphere), a lattice (many exact ties: the lowest index must win), a thin
+  // random slab, and clouds with non-finite points: the blocked skipping must not change a point.
+  PointCloud sphere, lattice;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> g(0.f, 1.f);
+  for (int i = 0; i < 6000; ++i) sphere.push_back(Eigen::Vector3f(g(rng), g(rng), g(rng)).normalized() * 7.f);
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      for (int z = 0; z < 6; ++z) lattice.emplace_back(0.5f * x, 0.5f * y, 0.5f * z);
+  PointCloud with_nan = randomCloud(3000, 12);
+  with_nan[17] = Point(std::nanf(""), 0.f, 0.f);
+  with_nan[2000] = Point(1.f, std::numeric_limits<float>::infinity(), 0.f);
+  const std::vector<PointCloud> clouds{sphere, lattice, randomCloud(5000, 11, {3.f, -2.f, 40.f}, 0.01f), with_nan};
+  for (std::size_t c = 0; c < clouds.size(); ++c)
+    for (int n : {1, 50, 700, 2000})
+      for (std::uint64_t seed : {0ULL, 5ULL}) {
+        const int m = std::min<int>(n, static_cast<int>(clouds[c].size()) - 1);
+        const PointCloud fast = farthestPointSample(clouds[c], m, seed), plain = referenceFps(clouds[c], m, seed);
+        ASSERT_EQ(fast.size(), plain.size());
+        for (std::size_t i = 0; i < fast.size(); ++i)
+          ASSERT_TRUE(fast[i] == plain[i] || (!fast[i].allFinite() && !plain[i].allFinite()))
+              << "cloud " << c << ", n " << m << ", seed " << seed << ", sample " << i;
+      }
 }
 
 TEST(PointSampling, DeterministicForSeed) {

@@ -6,6 +6,8 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "mapnbv/common/errors.h"
 
@@ -26,6 +28,74 @@ PointCloud padded(const PointCloud& in, int n, std::mt19937_64& rng) {
   out.reserve(n);
   while (static_cast<int>(out.size()) < n) out.push_back(in[drawIndex(rng, in.size())]);
   return out;
+}
+
+// Farthest point sampling's points regrouped into spatial blocks, each a contiguous range of
+// `pts` (its members' ascending input indices in `index`) with the members' bounding box and
+// the farthest member from the chosen set so far (max_d at position arg).
+struct Blocks {
+  struct Block {
+    std::size_t begin = 0, end = 0;
+    Point lo = Point::Constant(std::numeric_limits<float>::infinity());
+    Point hi = Point::Constant(-std::numeric_limits<float>::infinity());
+    bool finite = true;  // a block with a non-finite coordinate is never skipped
+    float max_d = std::numeric_limits<float>::infinity();
+    std::size_t arg = 0;
+  };
+  std::vector<Block> blocks;
+  PointCloud pts;
+  std::vector<std::size_t> index, position;  // position[input index] = place in pts
+};
+
+// Cubic cells of about 256 points each on a surface-like cloud (side ~ 16 / sqrt(N) of the box's
+// largest side); non-finite points share one block.
+Blocks makeBlocks(const PointCloud& in) {
+  Point lo = Point::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+  for (const auto& p : in)
+    if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const float extent = (hi - lo).maxCoeff();
+  const float side = extent > 0.f ? extent * 16.f / std::sqrt(static_cast<float>(in.size())) : 1.f;
+  std::unordered_map<std::uint64_t, std::size_t> cell_to_block;
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Point& p = in[i];
+    std::uint64_t key = ~0ULL;  // the non-finite points' block
+    if (p.allFinite()) {
+      const Eigen::Vector3f q = ((p - lo) / side).array().floor();
+      key = (static_cast<std::uint64_t>(q.x()) << 42) | (static_cast<std::uint64_t>(q.y()) << 21) |
+            static_cast<std::uint64_t>(q.z());
+    }
+    const auto it = cell_to_block.emplace(key, members.size());
+    if (it.second) members.emplace_back();
+    members[it.first->second].push_back(i);
+  }
+  Blocks out;
+  out.blocks.resize(members.size());
+  out.pts.reserve(in.size());
+  out.index.reserve(in.size());
+  out.position.resize(in.size());
+  for (std::size_t b = 0; b < members.size(); ++b) {
+    auto& blk = out.blocks[b];
+    blk.begin = blk.arg = out.pts.size();
+    for (std::size_t i : members[b]) {
+      const Point& p = in[i];
+      out.position[i] = out.pts.size();
+      out.pts.push_back(p);
+      out.index.push_back(i);
+      if (p.allFinite()) blk.lo = blk.lo.cwiseMin(p), blk.hi = blk.hi.cwiseMax(p);
+      else blk.finite = false;
+    }
+    blk.end = out.pts.size();
+  }
+  return out;
+}
+
+// True when no member of `b` can come nearer to `c` than b.max_d: the squared distance from c to
+// the box, with a margin for rounding, is at least the block's largest current distance.
+bool unchanged(const Blocks::Block& b, const Point& c) {
+  if (!b.finite || !c.allFinite()) return false;
+  const Point e = (b.lo - c).cwiseMax(c - b.hi).cwiseMax(Point::Zero());
+  return e.squaredNorm() * (1.f - 1e-5f) >= b.max_d;
 }
 }  // namespace
 
@@ -48,26 +118,36 @@ PointCloud farthestPointSample(const PointCloud& in_any_order, int n, std::uint6
   });
   const std::size_t N = in.size();
 
+  // Exactly the plain O(n N) loop (each step: every point's distance to the chosen set shrinks to
+  // its distance to the new point, then the farthest point, lowest index on ties, is next), but
+  // over spatial blocks: a block whose box is no nearer the new point than its farthest point's
+  // current distance cannot change, so it is skipped and keeps its farthest point. Late in the
+  // sampling almost every block is skipped (the data generator spent half its time here).
+  Blocks g = makeBlocks(in);
+  std::vector<float> dist(N, std::numeric_limits<float>::infinity());  // by position in g.pts
+
   PointCloud out;
   out.reserve(n);
-  std::vector<float> dist(N, std::numeric_limits<float>::infinity());
-  std::size_t current = drawIndex(rng, N);
+  std::size_t current = g.position[drawIndex(rng, N)];
   for (int k = 0; k < n; ++k) {
-    const Point c = in[current];
+    const Point c = g.pts[current];
     out.push_back(c);
     dist[current] = -1.f;  // chosen: never picked again
     std::size_t best = 0;
     float best_d = -std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < N; ++i) {
-      float d = dist[i];
-      if (d >= 0.f) {
-        const float di = (in[i] - c).squaredNorm();
-        if (di < d) dist[i] = d = di;
+    for (auto& blk : g.blocks) {
+      const bool holds_current = current >= blk.begin && current < blk.end;
+      if (holds_current || !unchanged(blk, c)) {
+        for (std::size_t i = blk.begin; i < blk.end; ++i) {
+          const float di = (g.pts[i] - c).squaredNorm();
+          if (dist[i] >= 0.f && di < dist[i]) dist[i] = di;
+        }
+        blk.max_d = -std::numeric_limits<float>::infinity();
+        for (std::size_t i = blk.begin; i < blk.end; ++i)
+          if (dist[i] > blk.max_d) blk.max_d = dist[i], blk.arg = i;  // ascending: the lowest index on ties
       }
-      if (d > best_d) {
-        best_d = d;
-        best = i;
-      }
+      if (blk.max_d > best_d || (blk.max_d == best_d && g.index[blk.arg] < g.index[best]))
+        best_d = blk.max_d, best = blk.arg;
     }
     current = best;
   }
