@@ -9,6 +9,10 @@
 #include <unordered_map>
 #include <vector>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "mapnbv/common/errors.h"
 
 namespace mapnbv {
@@ -44,6 +48,7 @@ struct Blocks {
   };
   std::vector<Block> blocks;
   PointCloud pts;
+  std::vector<float> x, y, z;                 // pts by coordinate, for 4-wide distance updates
   std::vector<std::size_t> index, position;  // position[input index] = place in pts
 };
 
@@ -81,6 +86,7 @@ Blocks makeBlocks(const PointCloud& in) {
       const Point& p = in[i];
       out.position[i] = out.pts.size();
       out.pts.push_back(p);
+      out.x.push_back(p.x()), out.y.push_back(p.y()), out.z.push_back(p.z());
       out.index.push_back(i);
       if (p.allFinite()) blk.lo = blk.lo.cwiseMin(p), blk.hi = blk.hi.cwiseMax(p);
       else blk.finite = false;
@@ -96,6 +102,40 @@ bool unchanged(const Blocks::Block& b, const Point& c) {
   if (!b.finite || !c.allFinite()) return false;
   const Point e = (b.lo - c).cwiseMax(c - b.hi).cwiseMax(Point::Zero());
   return e.squaredNorm() * (1.f - 1e-5f) >= b.max_d;
+}
+
+// Lowers dist[i] to the squared distance from point i to c over [begin, end) and returns the
+// largest dist there. The squared norm is summed as Eigen's squaredNorm does, x^2 + (y^2 + z^2),
+// so the distances are those of the plain loop to the bit. A chosen point's -1 stays (distances
+// are >= 0), and so does a NaN comparison's old value.
+float shrinkDistances(const Blocks& g, std::size_t begin, std::size_t end, const Point& c, float* dist) {
+  const float *x = g.x.data(), *y = g.y.data(), *z = g.z.data();
+  float m = -std::numeric_limits<float>::infinity();
+  std::size_t i = begin;
+#ifdef __SSE2__
+  const __m128 cx = _mm_set1_ps(c.x()), cy = _mm_set1_ps(c.y()), cz = _mm_set1_ps(c.z());
+  __m128 vm = _mm_set1_ps(m);
+  for (; i + 4 <= end; i += 4) {
+    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x + i), cx), dy = _mm_sub_ps(_mm_loadu_ps(y + i), cy),
+                 dz = _mm_sub_ps(_mm_loadu_ps(z + i), cz);
+    const __m128 di = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_add_ps(_mm_mul_ps(dy, dy), _mm_mul_ps(dz, dz)));
+    __m128 d = _mm_loadu_ps(dist + i);
+    const __m128 lower = _mm_cmplt_ps(di, d);
+    d = _mm_or_ps(_mm_and_ps(lower, di), _mm_andnot_ps(lower, d));
+    _mm_storeu_ps(dist + i, d);
+    vm = _mm_max_ps(vm, d);
+  }
+  alignas(16) float lanes[4];
+  _mm_store_ps(lanes, vm);
+  for (float l : lanes) m = l > m ? l : m;
+#endif
+  for (; i < end; ++i) {
+    const float dx = x[i] - c.x(), dy = y[i] - c.y(), dz = z[i] - c.z();
+    const float di = dx * dx + (dy * dy + dz * dz);
+    if (di < dist[i]) dist[i] = di;
+    if (dist[i] > m) m = dist[i];
+  }
+  return m;
 }
 }  // namespace
 
@@ -138,13 +178,9 @@ PointCloud farthestPointSample(const PointCloud& in_any_order, int n, std::uint6
     for (auto& blk : g.blocks) {
       const bool holds_current = current >= blk.begin && current < blk.end;
       if (holds_current || !unchanged(blk, c)) {
-        for (std::size_t i = blk.begin; i < blk.end; ++i) {
-          const float di = (g.pts[i] - c).squaredNorm();
-          if (dist[i] >= 0.f && di < dist[i]) dist[i] = di;
-        }
-        blk.max_d = -std::numeric_limits<float>::infinity();
-        for (std::size_t i = blk.begin; i < blk.end; ++i)
-          if (dist[i] > blk.max_d) blk.max_d = dist[i], blk.arg = i;  // ascending: the lowest index on ties
+        blk.max_d = shrinkDistances(g, blk.begin, blk.end, c, dist.data());
+        blk.arg = blk.begin;  // members ascend: the first at the largest distance has the lowest index
+        while (dist[blk.arg] != blk.max_d) ++blk.arg;
       }
       if (blk.max_d > best_d || (blk.max_d == best_d && g.index[blk.arg] < g.index[best]))
         best_d = blk.max_d, best = blk.arg;
