@@ -166,6 +166,7 @@ class Trainer:
         self.hours = {"cpu_hours": 0.0, "gpu_hours": 0.0}
         self.best_val, self.best_val_samples = float("inf"), -1
         self.sessions = []
+        self.warmup_from = 0  # samples at which the lr warm-up starts (again)
         if ck is not None:
             self.model.load_state_dict(ck["model"])
             self.samples, self.step = int(ck["samples"]), int(ck["step"])
@@ -189,6 +190,10 @@ class Trainer:
                     print("no optimizer state found; starting fresh Adam moments")
             if opt_state is not None:
                 self.opt.load_state_dict(opt_state)
+            else:
+                # Fresh moments make Adam's first steps sign steps of the full lr on every weight:
+                # warm up again from here, as from sample 0.
+                self.warmup_from = self.samples
             print("resumed %s: samples %d, step %d, cpu_hours %.3f, gpu_hours %.3f, best val %.6g"
                   % (ckpt_path, self.samples, self.step, self.hours["cpu_hours"], self.hours["gpu_hours"],
                      self.best_val))
@@ -432,6 +437,8 @@ class Trainer:
             if a.max_samples and self.samples >= a.max_samples:
                 break
             lr = lr_at(tc, self.samples)
+            if self.samples - self.warmup_from < tc["lr_warmup_samples"] and self.warmup_from > 0:
+                lr *= (self.samples - self.warmup_from + 1) / float(tc["lr_warmup_samples"])
             alpha = alpha_at(self.alpha_pts, self.samples)
             for g in self.opt.param_groups:
                 g["lr"] = lr
