@@ -94,14 +94,12 @@ def build_tower(rng, K=40):
         rw = rb * uniform(rng, 0.55, 0.7)
         zw = uniform(rng, 0.7, 0.8) * H
         rtop = rw * uniform(rng, 1.05, 1.2)
-        prof = []
         # hyperbola r(z) = rw * sqrt(1 + ((z - zw)/c)^2), fitted to the base radius
         c = zw / math.sqrt((rb / rw) ** 2 - 1)
         ctop = (H - zw) / math.sqrt(max((rtop / rw) ** 2 - 1, 1e-3))
-        for zz in np.linspace(0, H, 16):
-            cc = c if zz <= zw else ctop
-            prof.append((zz, rw * math.sqrt(1 + ((zz - zw) / cc) ** 2), rw * math.sqrt(1 + ((zz - zw) / cc) ** 2)))
-        b.revolve([0, 0, 0], [0, 0, 1], prof, K + 16, "shell")
+
+        def radius(zz):
+            return rw * math.sqrt(1 + ((zz - zw) / (c if zz <= zw else ctop)) ** 2)
         # support columns ring at the base
         for k in range(12):
             a = 2 * np.pi * k / 12
@@ -112,6 +110,17 @@ def build_tower(rng, K=40):
             d = np.array([np.cos(a), np.sin(a), 0])
             w = uniform(rng, 0.08, 0.15)
             b.box(d * (rb + w * 0.6) + [0, 0, w * 0.3], [w, w * 0.8, w * 0.6], "pump_house")
+        # An open shell, as real ones are: up the outside, over the rim, down the inside to the
+        # basin floor (the profile's apex). A camera above sees the inner wall; a lid would teach
+        # the network to predict one.
+        t = uniform(rng, 0.01, 0.025)  # wall thickness, at least a fusion voxel (drawn last: the
+        # pump house and columns stay those of the closed shell of before)
+        floor = 0.02
+        zs = np.linspace(0, H, 16)
+        prof = [(zz, radius(zz), radius(zz)) for zz in zs]
+        prof += [(zz, radius(zz) - t, radius(zz) - t) for zz in zs[::-1] if zz >= floor]
+        prof += [(floor, radius(floor) - t, radius(floor) - t), (floor, 0.0, 0.0)]
+        b.revolve([0, 0, 0], [0, 0, 1], prof, K + 16, "shell")
         return b
     if kind == "clock":
         H = 1.0
