@@ -166,6 +166,7 @@ class Trainer:
         self.hours = {"cpu_hours": 0.0, "gpu_hours": 0.0}
         self.best_val, self.best_val_samples = float("inf"), -1
         self.sessions = []
+        ck_val_set = ck.get("val_set") if ck is not None else None
         self.warmup_from = 0  # samples at which the lr warm-up starts (again)
         if ck is not None:
             self.model.load_state_dict(ck["model"])
@@ -215,6 +216,17 @@ class Trainer:
               % (len(self.train_idx), len(self.train_ds), self.train_ds.num_partial_points, self.train_ds.num_gt_points,
                  len(self.val_idx) if self.val_ds else 0,
                  ", excluding source %s" % args.exclude_source if args.exclude_source else ""))
+        # Validation values of different sets do not compare: best.pt is the best on the set it
+        # records, and tracking starts again when the set changes.
+        self.val_set = "%s | %d samples%s" % (
+            ",".join(sorted(os.path.basename(os.path.normpath(d)) for d in args.data.split(",") if d)),
+            len(self.val_idx) if self.val_ds else 0,
+            " | without %s" % args.exclude_source if args.exclude_source else "")
+        if ck is not None and ck_val_set != self.val_set:
+            print("validation set differs from the checkpoint's (%s, now %s): best-checkpoint tracking "
+                  "starts again on this one (was %.6g at %d)" % (ck_val_set or "not recorded", self.val_set,
+                                                                self.best_val, self.best_val_samples))
+            self.best_val, self.best_val_samples = float("inf"), -1
         self._val_cache = None
         self.stop_flag = False
 
@@ -335,7 +347,7 @@ class Trainer:
             samples=self.samples, step=self.step,
             cpu_hours=self.hours["cpu_hours"], gpu_hours=self.hours["gpu_hours"],
             seed=self.seed, torch_rng=torch.get_rng_state(),
-            best_val_cd_l2=self.best_val, best_val_samples=self.best_val_samples,
+            best_val_cd_l2=self.best_val, best_val_samples=self.best_val_samples, val_set=self.val_set,
             sessions=self.sessions + [self._session_info()],
             torch_version=torch.__version__, saved_at=time.strftime("%Y-%m-%d %H:%M:%S"),
         )
