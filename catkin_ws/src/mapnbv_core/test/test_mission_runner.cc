@@ -369,7 +369,11 @@ TEST(MissionRunner, TheNoveltyStopFollowsTheShareOfTheObjectTheCameraReaches) {
 
 TEST(MissionRunner, RefutedPhantomsAndCrumbsEndTheMissionSooner) {
   MissionConfig c = boxMission("runner_min_gain");
-  c.stopping.tau = 0.99;
+  // The chase must reach max_iterations on its phantoms, not stop by novelty: its last rounds
+  // add 0.5-1.2% each, so tau 0.99 stopped it after 6 rounds on a fresh machine of 2026-12-24
+  // (the core library that had passed fails there too: the system libraries differ); at 0.999
+  // only rounds that add (almost) nothing stop it.
+  c.stopping.tau = 0.999;
   c.stopping.max_iterations = 10;
   const auto chase = MissionRunner(c).run();
   c.strategy.planner.min_gain_ratio = 0.02;
