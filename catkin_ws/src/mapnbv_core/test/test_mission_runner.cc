@@ -371,7 +371,8 @@ TEST(MissionRunner, RefutedPhantomsAndCrumbsEndTheMissionSooner) {
   MissionConfig c = boxMission("runner_min_gain");
   // The chase must reach max_iterations on its phantoms, not stop by novelty: its last rounds
   // add 0.5-1.2% each, so tau 0.99 stopped it after 6 rounds on a fresh machine of 2026-12-24
-  // (the core library that had passed fails there too: the system libraries differ); at 0.999
+  // (the core library that had passed fails there too: the machine differs, e.g. its CPU, by whose
+  // features Embree picks its kernels, or the system libraries); at 0.999
   // only rounds that add (almost) nothing stop it.
   c.stopping.tau = 0.999;
   c.stopping.max_iterations = 10;
