@@ -16,7 +16,7 @@ and rests on z = 0.  Callers rescale.
 CLI:
     generate_objects.py --out DIR --per-class N --seed S \
         [--classes airplane,rocket,...|all] [--all-classes] [--format obj|ply] [--check] \
-        [--jobs N] [--timing]
+        [--kinds cooling,bus,...] [--jobs N] [--timing]
 
 Module:
     import generate_objects as go
@@ -36,11 +36,11 @@ sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
 # Re-exported: this module is the public API (go.make_object, go.check_mesh, ...).
 from procedural.builder import Builder, normalize, signed_volume  # noqa: E402,F401
-from procedural.catalog import (ALL_CLASSES, CLASSES, KINDS, NEW_CLASSES, class_index,  # noqa: E402,F401
+from procedural.catalog import (ALL_CLASSES, CLASSES, KINDS, NEW_CLASSES, class_index, drawn_kind,  # noqa: E402,F401
                                 make_airplane, make_building, make_car, make_compact,
                                 make_machinery, make_object, make_rocket, make_statue,
                                 make_tower, make_train, make_watercraft)
-from procedural.generation import LICENCE, generate, timing_table  # noqa: E402,F401
+from procedural.generation import LICENCE, check_kinds, generate, timing_table  # noqa: E402,F401
 from procedural.mesh_io import (check_mesh, connected_components, read_obj,  # noqa: E402,F401
                                 write_obj, write_ply)
 
@@ -67,6 +67,9 @@ def main(argv=None):
                     help="comma separated subset of: %s, or 'all' (default: %s)"
                     % (",".join(ALL_CLASSES), ",".join(CLASSES)))
     ap.add_argument("--all-classes", action="store_true", help="every class (same as --classes all)")
+    ap.add_argument("--kinds", default="",
+                    help="comma separated variants (e.g. cooling,bus; see KINDS): only the objects "
+                    "of those kinds among the --per-class, with the files of the unfiltered set")
     ap.add_argument("--format", choices=["obj", "ply"], default="obj")
     ap.add_argument("--check", action="store_true",
                     help="validate every mesh (closed, outward, non-degenerate parts); exit 1 on failure")
@@ -79,8 +82,14 @@ def main(argv=None):
         classes = parse_classes(a.classes, a.all_classes)
     except ValueError as e:
         ap.error(str(e))
+    kinds = [k for k in a.kinds.split(",") if k]
+    try:
+        check_kinds(kinds, classes)
+    except ValueError as e:
+        ap.error("--kinds: " + str(e))
     jobs = a.jobs if a.jobs > 0 else (os.cpu_count() or 1)
-    entries, failed = generate(a.out, a.per_class, a.seed, classes, a.format, a.check, jobs=jobs)
+    entries, failed = generate(a.out, a.per_class, a.seed, classes, a.format, a.check, jobs=jobs,
+                               kinds=kinds)
     if a.timing and entries:
         print(timing_table(entries))
     if failed:

@@ -8,7 +8,9 @@ With --xml the suite writes a JUnit XML result (used by catkin run_tests) and ex
 non-zero on failure.
 """
 
+import contextlib
 import io
+import re
 import os
 import sys
 import tempfile
@@ -216,6 +218,46 @@ class TestGenerator(unittest.TestCase):
                         open(os.path.join(d2, "train_000.obj")) as f2:
                     a, b = f1.read().split("\n", 1)[1], f2.read().split("\n", 1)[1]
                     self.assertEqual(a, b)
+
+    def test_kind_filter_and_manifest_kinds(self):
+        # --kinds keeps only objects of those variants, byte-identical and under the same names
+        # as in the unfiltered set; the manifest tells each object's kind
+        with tempfile.TemporaryDirectory() as d, tempfile.TemporaryDirectory() as d2:
+            with _quiet():
+                go.main(["--out", d, "--per-class", "12", "--seed", "16", "--classes", "tower,airplane"])
+                rc = go.main(["--out", d2, "--per-class", "12", "--seed", "16", "--classes", "tower",
+                              "--kinds", "cooling,water"])
+            self.assertEqual(rc, 0)
+            with open(os.path.join(d, "manifest.yaml")) as f:
+                full = f.read()
+            with open(os.path.join(d2, "manifest.yaml")) as f:
+                man = f.read()
+            kinds = dict(re.findall(r'file: "(tower_\d+\.obj)"(?:\n    \w+: [^\n]*)*?\n    kind: (\w+)', full))
+            self.assertEqual(len(kinds), 12)  # every tower has a kind, airplanes none
+            self.assertNotIn("kind:", full.split('file: "airplane_000.obj"', 1)[1].split("- file:", 1)[0])
+            want = sorted(f for f, k in kinds.items() if k in ("cooling", "water"))
+            self.assertTrue(0 < len(want) < 12, kinds)
+            got = sorted(f for f in os.listdir(d2) if f.endswith(".obj"))
+            self.assertEqual(got, want)
+            self.assertEqual(man.count("- file:"), len(want))
+            self.assertIn("--kinds cooling,water", man.splitlines()[0])
+            for f in got:
+                with open(os.path.join(d, f)) as f1, open(os.path.join(d2, f)) as f2:
+                    self.assertEqual(f1.read(), f2.read())
+        # drawn_kind replicates each builder's first draw: forcing the kind it tells, on the rng
+        # after that draw, builds the very object the unforced builder makes
+        for cls in go.KINDS:
+            for i in range(4):
+                V0, F0 = go.make_object(cls, np.random.default_rng([5, i]))
+                rng = np.random.default_rng([5, i])
+                V1, F1 = go.make_object(cls, rng, kind=go.drawn_kind(cls, rng))
+                with self.subTest(cls=cls, i=i):
+                    np.testing.assert_array_equal(F0, F1)
+                    np.testing.assert_array_equal(V0, V1)
+        self.assertIsNone(go.drawn_kind("airplane", np.random.default_rng(0)))
+        with self.assertRaises(SystemExit):  # a kind no selected class has
+            with _quiet(), contextlib.redirect_stderr(io.StringIO()):
+                go.main(["--out", "/nonexistent", "--classes", "airplane", "--kinds", "cooling"])
 
     def test_default_mesh(self):
         p = os.path.join(HERE, "..", "meshes", "default_airplane.obj")

@@ -6,13 +6,13 @@ five so existing commands keep producing the same files."""
 
 from .aircraft import build_airplane
 from .builder import normalize
-from .buildings import BUILDING_KINDS, build_building
-from .compact import COMPACT_KINDS, build_compact
-from .ground_vehicles import CAR_KINDS, build_car, build_train
-from .machinery import MACHINERY_KINDS, build_machinery
-from .rockets_towers import build_rocket, build_tower
+from .buildings import _BUILDING_KIND_P, BUILDING_KINDS, build_building
+from .compact import _COMPACT_KIND_P, COMPACT_KINDS, build_compact
+from .ground_vehicles import _CAR_KIND_P, CAR_KINDS, build_car, build_train
+from .machinery import _MACHINERY_KIND_P, MACHINERY_KINDS, build_machinery
+from .rockets_towers import _TOWER_KIND_P, TOWER_KINDS, build_rocket, build_tower
 from .ships import build_watercraft
-from .statues import STATUE_KINDS, build_statue
+from .statues import _STATUE_KIND_P, STATUE_KINDS, build_statue
 
 CLASSES = ("airplane", "rocket", "tower", "train", "watercraft")
 NEW_CLASSES = ("car", "building", "statue", "compact", "machinery")
@@ -31,9 +31,20 @@ _BUILDERS = {
     "machinery": build_machinery,
 }
 
-# Variants a caller may force with make_object(..., kind=...) (new classes only).
-KINDS = {"car": CAR_KINDS, "building": BUILDING_KINDS, "statue": STATUE_KINDS,
-         "compact": COMPACT_KINDS, "machinery": MACHINERY_KINDS}
+# Variants a caller may force with make_object(..., kind=...); unforced, each builder draws its
+# variant first from the object's rng with these probabilities (so drawn_kind can tell it).
+KINDS = {"tower": TOWER_KINDS, "car": CAR_KINDS, "building": BUILDING_KINDS,
+         "statue": STATUE_KINDS, "compact": COMPACT_KINDS, "machinery": MACHINERY_KINDS}
+_KIND_P = {"tower": _TOWER_KIND_P, "car": _CAR_KIND_P, "building": _BUILDING_KIND_P,
+           "statue": _STATUE_KIND_P, "compact": _COMPACT_KIND_P, "machinery": _MACHINERY_KIND_P}
+
+
+def drawn_kind(cls, rng):
+    """The variant make_object(cls, rng) builds (None for classes without KINDS), from a
+    Generator in the same state; draws from `rng`, so pass a fresh one, not the object's."""
+    if cls not in KINDS:
+        return None
+    return KINDS[cls][int(rng.choice(len(KINDS[cls]), p=_KIND_P[cls]))]
 
 
 def class_index(cls):

@@ -6,6 +6,9 @@ import numpy as np
 
 from .builder import Builder, uniform
 
+TOWER_KINDS = ("lattice", "solid", "cooling", "clock", "water")
+_TOWER_KIND_P = (0.2, 0.25, 0.2, 0.2, 0.15)
+
 
 def build_rocket(rng, K=32):
     b = Builder()
@@ -84,9 +87,9 @@ def build_rocket(rng, K=32):
     return b
 
 
-def build_tower(rng, K=40):
-    kind = rng.choice(["lattice", "solid", "cooling", "clock", "water"],
-                      p=[0.2, 0.25, 0.2, 0.2, 0.15])
+def build_tower(rng, kind=None, K=40):
+    if kind is None:  # the variant: forced by the caller, else the first draw from rng
+        kind = TOWER_KINDS[int(rng.choice(len(TOWER_KINDS), p=_TOWER_KIND_P))]
     b = Builder()
     if kind == "cooling":
         H = 1.0
