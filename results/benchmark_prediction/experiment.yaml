@@ -28,141 +28,141 @@ objects_resolved:
   - id: airplane_000
     class: airplane
     source: procedural
-    mesh: /tmp/cc1/data/procedural/airplane_000.obj
+    mesh: /work/main/data/procedural/airplane_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: airplane_001
     class: airplane
     source: procedural
-    mesh: /tmp/cc1/data/procedural/airplane_001.obj
+    mesh: /work/main/data/procedural/airplane_001.obj
     up_axis: z
     size: 20
     scale: 1
   - id: rocket_000
     class: rocket
     source: procedural
-    mesh: /tmp/cc1/data/procedural/rocket_000.obj
+    mesh: /work/main/data/procedural/rocket_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: rocket_001
     class: rocket
     source: procedural
-    mesh: /tmp/cc1/data/procedural/rocket_001.obj
+    mesh: /work/main/data/procedural/rocket_001.obj
     up_axis: z
     size: 20
     scale: 1
   - id: tower_000
     class: tower
     source: procedural
-    mesh: /tmp/cc1/data/procedural/tower_000.obj
+    mesh: /work/main/data/procedural/tower_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: tower_001
     class: tower
     source: procedural
-    mesh: /tmp/cc1/data/procedural/tower_001.obj
+    mesh: /work/main/data/procedural/tower_001.obj
     up_axis: z
     size: 20
     scale: 1
   - id: train_000
     class: train
     source: procedural
-    mesh: /tmp/cc1/data/procedural/train_000.obj
+    mesh: /work/main/data/procedural/train_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: train_001
     class: train
     source: procedural
-    mesh: /tmp/cc1/data/procedural/train_001.obj
+    mesh: /work/main/data/procedural/train_001.obj
     up_axis: z
     size: 20
     scale: 1
   - id: watercraft_000
     class: watercraft
     source: procedural
-    mesh: /tmp/cc1/data/procedural/watercraft_000.obj
+    mesh: /work/main/data/procedural/watercraft_000.obj
     up_axis: z
     size: 20
     scale: 1
   - id: watercraft_001
     class: watercraft
     source: procedural
-    mesh: /tmp/cc1/data/procedural/watercraft_001.obj
+    mesh: /work/main/data/procedural/watercraft_001.obj
     up_axis: z
     size: 20
     scale: 1
   - id: fg_airplane_a320
     class: airplane
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/airplane/fg_airplane_a320.ac
+    mesh: /work/main/data/flightgear/airplane/fg_airplane_a320.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_airplane_b744
     class: airplane
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/airplane/fg_airplane_b744.ac
+    mesh: /work/main/data/flightgear/airplane/fg_airplane_b744.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_rocket_rocket
     class: rocket
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/rocket/fg_rocket_rocket.ac
+    mesh: /work/main/data/flightgear/rocket/fg_rocket_rocket.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_rocket_spaceshuttle
     class: rocket
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/rocket/fg_rocket_spaceshuttle.ac
+    mesh: /work/main/data/flightgear/rocket/fg_rocket_spaceshuttle.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_tower_coolingtower
     class: tower
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/tower/fg_tower_coolingtower.ac
+    mesh: /work/main/data/flightgear/tower/fg_tower_coolingtower.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_tower_watertower
     class: tower
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/tower/fg_tower_watertower.ac
+    mesh: /work/main/data/flightgear/tower/fg_tower_watertower.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_train_locomotive_a4
     class: train
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/train/fg_train_locomotive_a4.ac
+    mesh: /work/main/data/flightgear/train/fg_train_locomotive_a4.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_train_tender_a4
     class: train
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/train/fg_train_tender_a4.ac
+    mesh: /work/main/data/flightgear/train/fg_train_tender_a4.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_watercraft_trawler
     class: watercraft
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/watercraft/fg_watercraft_trawler.ac
+    mesh: /work/main/data/flightgear/watercraft/fg_watercraft_trawler.ac
     up_axis: y
     size: 20
     scale: 1
   - id: fg_watercraft_freighter
     class: watercraft
     source: flightgear
-    mesh: /tmp/cc1/data/flightgear/watercraft/fg_watercraft_freighter.ac
+    mesh: /work/main/data/flightgear/watercraft/fg_watercraft_freighter.ac
     up_axis: y
     size: 20
     scale: 1
-commit: cab306fe63fe
+commit: 71f9e91f6c7f
