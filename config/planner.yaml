@@ -19,7 +19,8 @@ planner:
   lambda: 0.9             # gain threshold: candidates with >= lambda * max gain (authors' code)
   distance: path          # path: RRT-Connect through the OctoMap | euclidean (free-floating cameras)
   discard_free_space_predictions: true  # predicted points in known-free space are refuted: no gain
-  fallback: far_side      # no gain / nothing reachable / negligible gain on the prediction: plan again on
+  fallback: far_side      # no gain / nothing reachable / negligible gain on the prediction, or a prediction
+                          # that adds nothing but the continuation's points: plan again on
                           # far_side (the observation's reflection behind itself) | principal_symmetry | mirror | none
   # The fallback only where the prediction itself fails (no gain or nothing reachable before the
   # claims), not for small gains nor where the lower IDs' claims took it all: the team covers that

@@ -131,6 +131,48 @@ TEST(Continuation, ThePlannerPlacesItsViewsAroundTheWholeHeightAndSaysSo) {
   EXPECT_NE(d.describe().find("cut-off edge"), std::string::npos) << d.describe();
 }
 
+// A prediction that adds nothing to the observation (predictor none) leaves only the
+// continuation's points to see: their gain must not keep the fallback away, or the robots fly
+// for crumbs and the novelty stop ends the mission. A prediction that adds surface keeps deciding.
+TEST(Continuation, ItsCrumbsAloneDoNotKeepTheFallbackAway) {
+  const Scan s = scanCylinder(6.0, 14.0);
+  NbvPlannerConfig cfg;
+  cfg.camera.width = 160;
+  cfg.camera.height = 120;
+  cfg.voxel_size = 0.2;
+  cfg.visibility.point_spacing = 0.2;
+  cfg.distance = "euclidean";
+  cfg.fallback = "far_side";
+  cfg.fallback_min_gain = 0.0;
+  cfg.fallback_after_claims = false;
+  cfg.continuation_of_height = 1.0;
+  const NbvPlanner planner(cfg);
+  const Transform here = Eigen::Translation3d(6, 0, 10) * Transform::Identity();
+  const PreparedDecision only_observed = planner.prepare(here, s.observed, s.observed, &s.map);
+  ASSERT_GT(only_observed.continued_points, 0u);
+  EXPECT_TRUE(only_observed.prediction_adds_nothing);
+  ASSERT_TRUE(only_observed.fallback) << "prepared before the claims, as any fallback the prediction needs";
+  NbvPlannerConfig no_fallback = cfg;
+  no_fallback.fallback = "none";
+  const NbvDecision on_crumbs = NbvPlanner(no_fallback).decide(here, s.observed, s.observed, &s.map, {});
+  ASSERT_EQ(on_crumbs.status, NbvDecision::Status::kChosen) << "the continuation alone has gain";
+  const NbvDecision d = planner.decide(only_observed, {});
+  ASSERT_EQ(d.status, NbvDecision::Status::kChosen);
+  EXPECT_NE(d.fallback.find("only the cut-off continuation would show anything new"), std::string::npos) << d.describe();
+  EXPECT_GT(d.max_gain, on_crumbs.max_gain);
+  // The back half predicted too: the prediction adds surface, no fallback.
+  PointCloud whole = s.observed;
+  for (const auto& q : s.observed) whole.emplace_back(-q.x(), q.y(), q.z());
+  const PreparedDecision predicted = planner.prepare(here, s.observed, whole, &s.map);
+  EXPECT_FALSE(predicted.prediction_adds_nothing);
+  EXPECT_TRUE(predicted.claim_free_fallback.empty());
+  EXPECT_TRUE(planner.decide(predicted, {}).fallback.empty());
+  // Without the continuation nothing is new at all: the fallback as ever, for that reason.
+  cfg.continuation_of_height = 0.0;
+  const NbvDecision plain = NbvPlanner(cfg).decide(here, s.observed, s.observed, &s.map, {});
+  EXPECT_NE(plain.fallback.find("no candidate view would see anything new"), std::string::npos) << plain.describe();
+}
+
 // The one place both the sequential planners and centralized_optimal take the continuation from.
 TEST(Continuation, ThePlannersContinuationIsTheCoreOnesWithItsSettings) {
   const Scan s = scanCylinder(6.0, 14.0);

@@ -249,6 +249,10 @@ PreparedDecision NbvPlanner::prepare(const Transform& current_pose, const PointC
   PreparedDecision p = prepareCandidates(current_pose, observed, predicted, occupancy, &claim_free);
   p.refuted = refuted;
   p.claim_free_fallback = fallbackReason(claim_free, observed);
+  // Only the continuation shows anything new: its crumbs are no reason to stay on this prediction.
+  p.prediction_adds_nothing = p.continued_points > 0 && !observed.empty() && !addsToObservation(predicted, observed);
+  if (p.prediction_adds_nothing && p.claim_free_fallback.empty())
+    p.claim_free_fallback = "only the cut-off continuation would show anything new";
   // Claims only take gain away: a claim-free decision that needs the fallback means every
   // decision of this round does. Claims alone need it only with fallback_after_claims.
   if (config_.fallback != "none" && !observed.empty() &&
@@ -330,6 +334,18 @@ std::size_t NbvPlanner::minGain(const PreparedDecision& p) const {
   return static_cast<std::size_t>(std::ceil(config_.min_gain_ratio * static_cast<double>(p.surface_voxels)));
 }
 
+bool NbvPlanner::addsToObservation(const PointCloud& predicted, const PointCloud& observed) const {
+  VoxelCloud observed_voxels(config_.voxel_size);
+  observed_voxels.insert(observed);
+  const VoxelCloud grid(config_.voxel_size);
+  for (const auto& q : predicted) {
+    bool near = false;
+    forNeighbourhood(grid.keyOf(q), [&](const VoxelKey& n) { near = near || observed_voxels.containsKey(n); });
+    if (!near) return true;
+  }
+  return false;
+}
+
 PointCloud NbvPlanner::fallbackPrediction(const PointCloud& observed, const Transform& pose) const {
   return fallback_ ? fallback_->predict(observed) : farSide(observed, pose.translation());
 }
@@ -341,6 +357,7 @@ NbvDecision NbvPlanner::decide(const PreparedDecision& prepared, const std::vect
   double prepare_ms = prepared.prepare_ms;
   const PreparedDecision* worth = &prepared;  // what the decision was made on
   std::string why = fallbackReason(d, observed);
+  if (why.empty() && prepared.prediction_adds_nothing) why = prepared.claim_free_fallback;
   if (!config_.fallback_after_claims && prepared.claim_free_fallback.empty()) why.clear();  // the claims' doing
   PreparedDecision late;
   if (!why.empty() && config_.fallback != "none" && !observed.empty()) {

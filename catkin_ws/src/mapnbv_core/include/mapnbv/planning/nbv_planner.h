@@ -15,7 +15,9 @@
 //    is unreachable, the maximum is recomputed over the remaining ones;
 //  - fallback: when no candidate would see anything new, or none with gain is reachable, or the
 //    best gain is negligible (below fallback_min_gain x the observed voxels: a prediction that
-//    adds only strays), the prediction may be what is wrong (views placed around stray points,
+//    adds only strays), or the prediction adds nothing within a voxel of the observation and only
+//    the cut-off continuation gives gain (predictor none: its crumbs would keep the fallback
+//    away and the novelty stop would end the mission), the prediction may be what is wrong (views placed around stray points,
 //    a shape the network got wrong), not the object covered: the decision is made again on a
 //    prediction without learning (`fallback`), and says so. Only if that finds nothing either
 //    does the first decision stand. far_side: a closed object goes on behind what is seen, so
@@ -177,6 +179,9 @@ struct PreparedDecision {
   std::shared_ptr<const PreparedDecision> fallback;
   // Why the decision without claims calls for the fallback (empty: it does not).
   std::string claim_free_fallback;
+  // Every predicted point lies within one voxel of the observation, so only the continuation's
+  // points could give gain: the fallback decides however much gain they give.
+  bool prediction_adds_nothing = false;
   std::size_t continued_points = 0;  // added past a cut-off top or bottom (continuation_of_height)
   std::string view_space;  // that placed the candidates (generateCandidateViews' placed_by)
   double prepare_ms = 0.0;
@@ -230,6 +235,8 @@ class NbvPlanner {
   // Why `d` (made on the prediction) calls for the fallback; empty: it does not.
   std::string fallbackReason(const NbvDecision& d, const PointCloud& observed) const;
   PointCloud fallbackPrediction(const PointCloud& observed, const Transform& pose) const;
+  // Whether some predicted point lies farther than one voxel (26-neighbourhood) from `observed`.
+  bool addsToObservation(const PointCloud& predicted, const PointCloud& observed) const;
   // Visible predicted voxels of each view that `observed` does not hold (sorted keys); with
   // `surface_voxels`, the voxels of the (free-space refuted) prediction and the observation.
   std::vector<CandidateEvaluation> visibleUnobserved(const std::vector<CandidateView>& views, const PointCloud& observed,
