@@ -7,6 +7,7 @@
 
 #include "mapnbv/planning/continuation.h"
 #include "mapnbv/planning/nbv_planner.h"
+#include "test_helpers.h"
 
 using namespace mapnbv;
 
@@ -37,6 +38,7 @@ Scan scanCylinder(double z_lo, double z_hi, double sky_to = 0.0) {
 }
 
 ContinuationConfig config() { return ContinuationConfig{1.0, 0.2, 0.0}; }
+
 
 std::pair<float, float> zRange(const PointCloud& c) {
   float lo = 1e9f, hi = -1e9f;
@@ -98,12 +100,7 @@ TEST(Continuation, NotWhereThePredictionGoesOnNorWhenOff) {
 
 TEST(Continuation, ThePlannerPlacesItsViewsAroundTheWholeHeightAndSaysSo) {
   const Scan s = scanCylinder(6.0, 14.0);
-  NbvPlannerConfig cfg;
-  cfg.camera.width = 160;
-  cfg.camera.height = 120;
-  cfg.voxel_size = 0.2;
-  cfg.visibility.point_spacing = 0.2;
-  cfg.distance = "euclidean";
+  NbvPlannerConfig cfg = test::smallPlannerConfig(0.2);
   cfg.fallback = "none";
   const Transform here = Eigen::Translation3d(6, 0, 10) * Transform::Identity();
   const NbvPlanner p0(cfg);
@@ -136,12 +133,7 @@ TEST(Continuation, ThePlannerPlacesItsViewsAroundTheWholeHeightAndSaysSo) {
 // for crumbs and the novelty stop ends the mission. A prediction that adds surface keeps deciding.
 TEST(Continuation, ItsCrumbsAloneDoNotKeepTheFallbackAway) {
   const Scan s = scanCylinder(6.0, 14.0);
-  NbvPlannerConfig cfg;
-  cfg.camera.width = 160;
-  cfg.camera.height = 120;
-  cfg.voxel_size = 0.2;
-  cfg.visibility.point_spacing = 0.2;
-  cfg.distance = "euclidean";
+  NbvPlannerConfig cfg = test::smallPlannerConfig(0.2);
   cfg.fallback = "far_side";
   cfg.fallback_min_gain = 0.0;
   cfg.fallback_after_claims = false;

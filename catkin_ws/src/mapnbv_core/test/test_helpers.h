@@ -10,10 +10,23 @@
 #include <vector>
 
 #include "mapnbv/common/types.h"
+#include "mapnbv/planning/nbv_planner.h"
 #include "mapnbv/sim/mesh.h"
 
 namespace mapnbv {
 namespace test {
+
+// A planner with a small camera (160 x 120), straight-line distances and `voxel_size` voxels:
+// quick decisions for the planner tests.
+inline NbvPlannerConfig smallPlannerConfig(double voxel_size = 0.1) {
+  NbvPlannerConfig c;
+  c.camera.width = 160;
+  c.camera.height = 120;
+  c.voxel_size = voxel_size;
+  c.visibility.point_spacing = voxel_size;
+  c.distance = "euclidean";
+  return c;
+}
 
 // n points evenly spread over a sphere of radius r about c (Fibonacci lattice).
 inline PointCloud fibonacciSphere(int n, float r, const Eigen::Vector3f& c = Eigen::Vector3f::Zero()) {

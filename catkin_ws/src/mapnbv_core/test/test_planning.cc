@@ -114,15 +114,7 @@ PointCloud capBeyondX(const PointCloud& points, float x) {
 }  // namespace
 
 namespace {
-NbvPlannerConfig smallPlannerConfig() {
-  NbvPlannerConfig c;
-  c.camera.width = 160;
-  c.camera.height = 120;
-  c.voxel_size = 0.1;
-  c.visibility.point_spacing = 0.1;
-  c.distance = "euclidean";
-  return c;
-}
+using test::smallPlannerConfig;
 // A wall x in [-0.2, 0.2], y in [-3, 3], z in [0, 4], scanned from both sides so that the air
 // around it is known free.
 SceneOccupancy wallScene(double resolution = 0.2) {

@@ -216,17 +216,20 @@ void forNeighbourhood(const VoxelKey& k, F&& f) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) f(VoxelKey(k + VoxelKey(dx, dy, dz)));
 }
+
+bool withinOneVoxel(const VoxelCloud& voxels, const VoxelKey& k) {
+  bool near = false;
+  forNeighbourhood(k, [&](const VoxelKey& n) { near = near || voxels.containsKey(n); });
+  return near;
+}
 }  // namespace
 
 VoxelKeySet NbvPlanner::unseenAfterLooking(const std::vector<VoxelKey>& expected, const PointCloud& observed) const {
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
   VoxelKeySet out;
-  for (const VoxelKey& k : expected) {
-    bool near = false;
-    forNeighbourhood(k, [&](const VoxelKey& n) { near = near || observed_voxels.containsKey(n); });
-    if (!near) out.insert(k);
-  }
+  for (const VoxelKey& k : expected)
+    if (!withinOneVoxel(observed_voxels, k)) out.insert(k);
   return out;
 }
 
@@ -337,13 +340,8 @@ std::size_t NbvPlanner::minGain(const PreparedDecision& p) const {
 bool NbvPlanner::addsToObservation(const PointCloud& predicted, const PointCloud& observed) const {
   VoxelCloud observed_voxels(config_.voxel_size);
   observed_voxels.insert(observed);
-  const VoxelCloud grid(config_.voxel_size);
-  for (const auto& q : predicted) {
-    bool near = false;
-    forNeighbourhood(grid.keyOf(q), [&](const VoxelKey& n) { near = near || observed_voxels.containsKey(n); });
-    if (!near) return true;
-  }
-  return false;
+  return std::any_of(predicted.begin(), predicted.end(),
+                     [&](const Point& q) { return !withinOneVoxel(observed_voxels, observed_voxels.keyOf(q)); });
 }
 
 PointCloud NbvPlanner::fallbackPrediction(const PointCloud& observed, const Transform& pose) const {
