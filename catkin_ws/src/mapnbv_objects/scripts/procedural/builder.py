@@ -328,3 +328,9 @@ def normalize(V, target=1.0):
 def uniform(rng, a, b):
     """One float from U(a, b); every class draws its proportions with this."""
     return float(rng.uniform(a, b))
+
+
+def draw_kind(rng, kinds, p):
+    """A variant of `kinds` drawn with probabilities `p`: each builder's first draw (and
+    catalog.drawn_kind's, which tells it without building)."""
+    return kinds[int(rng.choice(len(kinds), p=p))]

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from . import surfaces
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 BUILDING_KINDS = ("house", "block", "podium_tower", "hangar", "warehouse", "domed", "church",
                   "castle")
@@ -532,7 +532,7 @@ def build_building(rng, kind=None):
     """One building; see BUILDING_KINDS."""
     b = Builder()
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = BUILDING_KINDS[int(rng.choice(len(BUILDING_KINDS), p=_BUILDING_KIND_P))]
+        kind = draw_kind(rng, BUILDING_KINDS, _BUILDING_KIND_P)
     {"house": _house, "block": _block, "podium_tower": _podium_tower, "hangar": _hangar,
      "warehouse": _warehouse, "domed": _domed, "church": _church, "castle": _castle}[kind](b, rng)
     return b

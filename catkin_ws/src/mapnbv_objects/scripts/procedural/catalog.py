@@ -5,7 +5,7 @@ so new classes are only ever appended; CLASSES, the default selection, is the or
 five so existing commands keep producing the same files."""
 
 from .aircraft import build_airplane
-from .builder import normalize
+from .builder import draw_kind, normalize
 from .buildings import _BUILDING_KIND_P, BUILDING_KINDS, build_building
 from .compact import _COMPACT_KIND_P, COMPACT_KINDS, build_compact
 from .ground_vehicles import _CAR_KIND_P, CAR_KINDS, build_car, build_train
@@ -44,7 +44,7 @@ def drawn_kind(cls, rng):
     Generator in the same state; draws from `rng`, so pass a fresh one, not the object's."""
     if cls not in KINDS:
         return None
-    return KINDS[cls][int(rng.choice(len(KINDS[cls]), p=_KIND_P[cls]))]
+    return draw_kind(rng, KINDS[cls], _KIND_P[cls])
 
 
 def class_index(cls):

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from . import surfaces
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 COMPACT_KINDS = ("blob", "rock", "rounded_box", "superquadric", "ring", "vessel", "vase",
                  "fruit", "teapot", "cluster")
@@ -177,7 +177,7 @@ def build_compact(rng, kind=None):
     """One compact object; see COMPACT_KINDS."""
     b = Builder()
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = COMPACT_KINDS[int(rng.choice(len(COMPACT_KINDS), p=_COMPACT_KIND_P))]
+        kind = draw_kind(rng, COMPACT_KINDS, _COMPACT_KIND_P)
     u = lambda a, c: uniform(rng, a, c)  # noqa: E731
     if kind == "blob":
         V, F = surfaces.blob(rng, int(rng.choice([3, 4])), amp=u(0.1, 0.35), order=int(rng.integers(2, 5)),

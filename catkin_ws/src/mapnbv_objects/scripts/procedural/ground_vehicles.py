@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from . import surfaces
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 
 def _rail_car_section(w, h, roof_h, n_arc=11, chamfer=0.08):
@@ -459,7 +459,7 @@ def build_car(rng, kind=None):
     """Road vehicle along +x: lower body loft with wheel arches, greenhouse, wheels."""
     b = Builder()
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = CAR_KINDS[int(rng.choice(len(CAR_KINDS), p=_CAR_KIND_P))]
+        kind = draw_kind(rng, CAR_KINDS, _CAR_KIND_P)
     p = _car_params(kind, rng)
     if kind == "lorry":
         x_off = _lorry(b, rng, p)

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from . import surfaces
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 MACHINERY_KINDS = ("tanks", "vessel_skid", "pipe_rack", "tower_crane", "transformer",
                    "containers", "wind_turbine")
@@ -264,7 +264,7 @@ def build_machinery(rng, kind=None):
     """One industrial object; see MACHINERY_KINDS."""
     b = Builder()
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = MACHINERY_KINDS[int(rng.choice(len(MACHINERY_KINDS), p=_MACHINERY_KIND_P))]
+        kind = draw_kind(rng, MACHINERY_KINDS, _MACHINERY_KIND_P)
     {"tanks": _tanks, "vessel_skid": _vessel_skid, "pipe_rack": _pipe_rack, "tower_crane": _tower_crane,
      "transformer": _transformer, "containers": _containers, "wind_turbine": _wind_turbine}[kind](b, rng)
     return b

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 TOWER_KINDS = ("lattice", "solid", "cooling", "clock", "water")
 _TOWER_KIND_P = (0.2, 0.25, 0.2, 0.2, 0.15)
@@ -89,7 +89,7 @@ def build_rocket(rng, K=32):
 
 def build_tower(rng, kind=None, K=40):
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = TOWER_KINDS[int(rng.choice(len(TOWER_KINDS), p=_TOWER_KIND_P))]
+        kind = draw_kind(rng, TOWER_KINDS, _TOWER_KIND_P)
     b = Builder()
     if kind == "cooling":
         H = 1.0

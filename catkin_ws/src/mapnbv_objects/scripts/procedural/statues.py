@@ -8,7 +8,7 @@ completion network trained only on boxes, tubes and wings would not know them.""
 import numpy as np
 
 from . import surfaces
-from .builder import Builder, uniform
+from .builder import Builder, draw_kind, uniform
 
 STATUE_KINDS = ("standing", "bust", "equestrian", "animal", "abstract")
 _STATUE_KIND_P = (0.32, 0.14, 0.12, 0.16, 0.26)
@@ -235,7 +235,7 @@ def build_statue(rng, kind=None):
     """Pedestal plus figure; see STATUE_KINDS."""
     b = Builder()
     if kind is None:  # the variant: forced by the caller, else the first draw from rng
-        kind = STATUE_KINDS[int(rng.choice(len(STATUE_KINDS), p=_STATUE_KIND_P))]
+        kind = draw_kind(rng, STATUE_KINDS, _STATUE_KIND_P)
     u = lambda a, c: uniform(rng, a, c)  # noqa: E731
     if kind == "standing":
         h = 1.0
